@@ -19,7 +19,7 @@ from .io.toml import dumps as toml_dumps
 from .progress import Progress
 from .schedules import StepInterval, TimeInterval
 from .simulation import InstabilityError, Simulation
-from .state import BODY, FLUID, WALL
+from .state import BODY, FLUID, OUT, WALL
 
 
 class RunFolderExists(FileExistsError):
@@ -101,17 +101,19 @@ def has_checkpoint_of(run_dir, case) -> bool:
 
 
 def check_resume_config(case, saved_text: str) -> None:
-    """A resumed run may change t_end and output.*, nothing that would change the physics."""
+    """A resumed run may change t_end, output.* and max_out_fraction (a limit that stops the run,
+    not physics), nothing that would change the physics."""
     from .casefile import loads_case
     from .config import ConfigError
 
     saved = loads_case(saved_text, source="the checkpoint's configuration")
     if type(saved) is not type(case):
         raise ConfigError(f"case = {case.name!r} does not match the checkpoint's case {saved.name!r}")
-    same = dataclasses.replace(case, t_end=saved.t_end, output=saved.output)
+    same = dataclasses.replace(case, t_end=saved.t_end, output=saved.output,
+                               max_out_fraction=saved.max_out_fraction)
     if same != saved:
         diff = [f.name for f in dataclasses.fields(case) if getattr(same, f.name) != getattr(saved, f.name)]
-        raise ConfigError(f"on --resume only t_end and output.* may change; {', '.join(diff)} differ "
+        raise ConfigError(f"on --resume only t_end, output.* and max_out_fraction may change; {', '.join(diff)} differ "
                           f"from the checkpoint's configuration")
 
 
@@ -137,7 +139,7 @@ def run_case(case, out: str | Path, *, force: bool = False, quiet: bool = False,
     c0 = case.speed_of_sound()
     setup = case.build(c0)
     sim = Simulation(setup.particles, case.scheme, dx=case.dx, c0=c0, domain=setup.domain,
-                     bodies=setup.bodies, mirror=setup.mirror)
+                     bodies=setup.bodies, mirror=setup.mirror, max_out_fraction=case.max_out_fraction)
     rows = ckpt.meta["csv_rows"] if ckpt else {}
     recorders = {name: Recorder(run_dir / name, case, ms, truncate_to=rows.get(name) if ckpt else None)
                  for name, ms in case.measurements().items()}
@@ -225,6 +227,9 @@ def run_case(case, out: str | Path, *, force: bool = False, quiet: bool = False,
         "wall_particles": int((kinds == WALL).sum()),
         "body_particles": int((kinds == BODY).sum()),
         "mirror_ghosts": p.n - n,
+        "out_particles": int((kinds == OUT).sum()),
+        "first_out": (None if sim.first_out is None else
+                      {"t": sim.first_out[0], "x": sim.first_out[1], "y": sim.first_out[2]}),
         "steps": sim.step_count,
         "resumed_from_step": steps_start if ckpt else None,
         "checkpoint_bytes": checkpoint_bytes,

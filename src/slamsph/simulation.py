@@ -17,7 +17,7 @@ from .neighbors import CellGrid, CellList
 from .physics.eos import tait_b
 from .physics.timestep import step_from_maxima, time_step
 from .scheme import build_scheme
-from .state import FLUID, Particles
+from .state import FLUID, OUT, Particles
 
 
 class InstabilityError(RuntimeError):
@@ -75,21 +75,43 @@ def _body_force(m, kind, fbx, fby):
 
 
 @njit(cache=True)
-def _first_bad(x, y, u, v, rho, kind, n, xmin, xmax, ymin, ymax, rho0, ratio):
-    """Index and code of the first particle that is non-finite (1), outside the domain (2) or
-    whose density ratio rho/rho0 leaves [1/ratio, ratio] (3), among the first n (real)
-    particles; (-1, 0) if none."""
+def _first_bad(x, y, u, v, rho, kind, n, rho0, ratio):
+    """Index and code of the first particle that is non-finite (1) or whose density ratio
+    rho/rho0 leaves [1/ratio, ratio] (3), among the first n (real) particles; (-1, 0) if none."""
     for i in range(n):
         if not (np.isfinite(x[i]) and np.isfinite(y[i]) and np.isfinite(u[i])
                 and np.isfinite(v[i]) and np.isfinite(rho[i])):
             return i, 1
         if kind[i] == FLUID:
-            if x[i] < xmin or x[i] > xmax or y[i] < ymin or y[i] > ymax:
-                return i, 2
             r = rho[i] / rho0
             if r > ratio or r < 1.0 / ratio:
                 return i, 3
     return -1, 0
+
+
+@njit(cache=True)
+def _retire_outside(x, y, u, v, rho, p, kind, n, xmin, xmax, ymin, ymax, park_x, park_y, rho0):
+    """Retire the FLUID particles (of the first n) outside [xmin, xmax] x [ymin, ymax]: kind OUT,
+    at rest at (park_x, park_y) with rho0 and p = 0. Returns (count, x, y) with the position of
+    the first one retired (nan if none). A non-finite position is not 'outside' (the finite check
+    reports it)."""
+    count = 0
+    x_first = np.nan
+    y_first = np.nan
+    for i in range(n):
+        if kind[i] == FLUID and (x[i] < xmin or x[i] > xmax or y[i] < ymin or y[i] > ymax):
+            if count == 0:
+                x_first = x[i]
+                y_first = y[i]
+            count += 1
+            kind[i] = OUT
+            x[i] = park_x
+            y[i] = park_y
+            u[i] = 0.0
+            v[i] = 0.0
+            rho[i] = rho0
+            p[i] = 0.0
+    return count, x_first, y_first
 
 
 def _take_into(a: np.ndarray, order: np.ndarray, scratch: dict) -> np.ndarray:
@@ -107,7 +129,9 @@ class Simulation:
 
     dx      particle spacing (m); h = scheme.h_factor * dx
     c0      speed of sound (m/s)
-    domain  (xmin, xmax, ymin, ymax) box the fluid must stay in (m)
+    domain  (xmin, xmax, ymin, ymax) box the fluid stays in (m); a fluid particle more than 2h
+            outside it is retired as OUT (``slamsph.state``), and the run stops as unstable
+            when more than ``max_out_fraction`` of the fluid particles are out (0: the first)
     """
 
     def __init__(
@@ -121,6 +145,7 @@ class Simulation:
         bodies: BodySet | None = None,
         integrator=None,
         density_ratio_limit: float = 1.3,
+        max_out_fraction: float = 0.0,
         dt_floor_factor: float = 1e-4,
         mirror=None,
     ):
@@ -138,6 +163,8 @@ class Simulation:
         self.bodies = bodies if bodies is not None else BodySet()
         self.integrator = integrator or INTEGRATORS[self.config.integrator]()
         self.density_ratio_limit = density_ratio_limit
+        self.max_out_fraction = max_out_fraction
+        self.first_out = None  # (t, x, y) of the first particle retired in this session
         self.t = 0.0
         self.step_count = 0
         self.n_real = particles.n  # particles past n_real are mirror ghosts
@@ -150,6 +177,8 @@ class Simulation:
         self.grid = CellGrid.covering(xmin - margin, xmax + margin, ymin - margin, ymax + margin,
                                       self.scheme.kernel.support * self.h)
         self.cells = CellList.allocate(self.grid, particles.n)
+        g = self.grid  # retired particles wait beyond the grid's last cell (clamped into it)
+        self._park = (g.xmin + (g.ncx + 1) * g.cell_size, g.ymin + (g.ncy + 1) * g.cell_size)
         passes = []
         if self.scheme.wall_pass is not None:
             passes.append(self._wall_pass)
@@ -308,19 +337,30 @@ class Simulation:
             setattr(w, name, _take_into(getattr(w, name), order, scratch))
 
     def check(self) -> None:
-        """Raise InstabilityError if a particle is non-finite, left the domain, has a density
-        ratio beyond the limit, or if dt collapsed below its floor."""
+        """Retire the fluid particles that left the domain (by more than 2h); raise
+        InstabilityError if more than max_out_fraction of the fluid is out, if a particle is
+        non-finite or has a density ratio beyond the limit, or if dt collapsed below its floor."""
         p = self.particles
+        n = self.n_real
         xmin, xmax, ymin, ymax = self.domain
         m = 2 * self.h
-        i, code = _first_bad(p.x, p.y, p.u, p.v, p.rho, p.kind, self.n_real, xmin - m, xmax + m, ymin - m,
-                             ymax + m, self.rho0, self.density_ratio_limit)
         where = f"at step {self.step_count}, t = {self.t:.6g} s"
+        count, x_out, y_out = _retire_outside(p.x, p.y, p.u, p.v, p.rho, p.p, p.kind, n, xmin - m, xmax + m,
+                                              ymin - m, ymax + m, self._park[0], self._park[1], self.rho0)
+        if count:
+            if self.first_out is None:
+                self.first_out = (self.t, x_out, y_out)
+            n_out = self.out_count()
+            n_fluid = n_out + int(np.count_nonzero(p.kind[:n] == FLUID))
+            if n_out > self.max_out_fraction * n_fluid:
+                raise InstabilityError(
+                    f"{n_out} of {n_fluid} fluid particles left the domain (more than the limit "
+                    f"max_out_fraction = {self.max_out_fraction:g}); the last {count} {where}, one at "
+                    f"(x, y) = ({x_out:.4g}, {y_out:.4g})")
+        i, code = _first_bad(p.x, p.y, p.u, p.v, p.rho, p.kind, n, self.rho0, self.density_ratio_limit)
         if code == 1:
             raise InstabilityError(f"non-finite value {where}: particle {i} "
                                    f"(x={p.x[i]}, y={p.y[i]}, u={p.u[i]}, v={p.v[i]}, rho={p.rho[i]})")
-        if code == 2:
-            raise InstabilityError(f"particle {i} left the domain {where}: (x, y) = ({p.x[i]:.4g}, {p.y[i]:.4g})")
         if code == 3:
             raise InstabilityError(f"density ratio rho/rho0 = {p.rho[i] / self.rho0:.4g} of particle {i} "
                                    f"beyond the limit {self.density_ratio_limit} {where}")
@@ -328,6 +368,10 @@ class Simulation:
             raise InstabilityError(f"time step dt = {self.dt:.3g} s fell below its floor {self.dt_floor:.3g} s {where}")
 
     # -- measurements ----------------------------------------------------------------------
+    def out_count(self) -> int:
+        """Number of fluid particles retired as OUT (they left the domain)."""
+        return int(np.count_nonzero(self.particles.kind[:self.n_real] == OUT))
+
     def body_force(self) -> tuple[float, float]:
         """(Fx, Fy) per unit width exerted by the fluid on all BODY particles (last evaluation)."""
         w = self.work

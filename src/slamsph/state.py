@@ -3,6 +3,10 @@
 ``kind`` tells fluid particles from boundary particles. Boundary particles are dynamic boundary
 particles (Dalrymple & Knio 2000): they carry density and pressure like the fluid, but their
 positions are fixed (``WALL``) or follow the imposed motion of a rigid body (``BODY``).
+A fluid particle that leaves the domain (water thrown out of an open tank) is retired as ``OUT``:
+it keeps its mass for the books but is parked, at rest, outside the neighbour grid, where it meets
+only other retired particles, and every loop treats it as a boundary particle without fluid
+neighbours (the "excluded" particles of DualSPHysics, Dominguez et al. 2022, Comp. Part. Mech. 9).
 """
 
 from __future__ import annotations
@@ -14,6 +18,7 @@ import numpy as np
 FLUID = 0
 WALL = 1
 BODY = 2
+OUT = 3
 
 #: per-particle arrays, in the order they are stored and reordered
 ARRAY_NAMES = ("x", "y", "u", "v", "rho", "p", "m", "kind", "body", "x_ref", "y_ref", "pid")
@@ -28,7 +33,7 @@ class Particles:
     rho       density (kg/m^3)
     p         pressure (Pa)
     m         mass per unit width (kg/m)
-    kind      FLUID, WALL or BODY (int8)
+    kind      FLUID, WALL, BODY or OUT (int8)
     body      index of the rigid body a BODY particle belongs to, -1 otherwise (int32)
     x_ref, y_ref  position relative to the body's reference point (BODY particles; 0 otherwise)
     pid       a stable particle id (int64): arrays are reordered by cell, ids follow the particles

@@ -32,6 +32,10 @@ class Case:
     t_end   simulated time (s), > 0
     scheme  the numerical scheme (table [scheme])
     output  what the run writes and how often (table [output])
+    max_out_fraction  fluid particles that leave the domain (spray over an open tank's walls) are
+            retired (``slamsph.state.OUT``) and counted in the summary; the run stops as
+            unstable when more than this fraction of the fluid is out, in [0, 1); 0 = stop at
+            the first, as a particle leaving a closed tank is a leak
     """
 
     name: ClassVar[str] = "case"
@@ -40,6 +44,7 @@ class Case:
     t_end: float = 1.0
     scheme: SchemeConfig = field(default_factory=SchemeConfig)
     output: OutputConfig = field(default_factory=OutputConfig)
+    max_out_fraction: float = 0.001
 
     # -- to be provided by each case ----------------------------------------------------
     def expected_speed(self) -> float:
@@ -79,6 +84,10 @@ class Case:
         if not isinstance(self.output, OutputConfig):
             raise ConfigError("output must be an OutputConfig")
         self.output.validate()
+        f = self.max_out_fraction
+        if isinstance(f, bool) or not isinstance(f, (int, float)) or not (0.0 <= f < 1.0):
+            raise ConfigError(f"max_out_fraction = {f!r} must be a number in [0, 1) (the fraction of "
+                              f"the fluid particles allowed to leave the domain)")
         try:
             c0 = self.speed_of_sound()
         except (ValueError, ArithmeticError):

@@ -129,6 +129,7 @@ def collect(plan, records, log=print):
             if r is None:
                 continue
             detail[group][key] = r
+            r["metrics"]["out_particles"] = (records[key].get("summary") or {}).get("out_particles")
             for k, v in r["metrics"].items():
                 flat[f"{name}_dx{_dx_tag(dx)}.{k}"] = v
         if items and items[-1][1] in detail[group]:  # finest resolution: the headline
@@ -403,7 +404,8 @@ def build_doc(plan, records, flat, theories, figures, target_rows, meta) -> Doc:
     d.h(2, "Dam break (seed study section 2.6)")
     d.p("MARIN tank without the box: each gauge is compared with " + SOURCES["kleefsman"] + " only until "
         "DamBreak.comparable_until() (after that the box of the experiment can influence it); the gauge at "
-        "x = 0.496 m lies beyond the box and is never comparable. Errors in h/H, H = 0.55 m.")
+        "x = 0.496 m lies beyond the box and is never comparable. Errors in h/H, H = 0.55 m. The tank is open: "
+        "'out' counts the particles of the jets thrown over its walls, retired as they left (slamsph.state.OUT).")
     rows = []
     for dx, key in plan.marin:
         p = f"dam_break_marin_dx{_dx_tag(dx)}"
@@ -414,11 +416,12 @@ def build_doc(plan, records, flat, theories, figures, target_rows, meta) -> Doc:
                 continue
             partial = flat.get(f"{p}.partial_until_s")
             label = f"{dx * 1000:g} mm" + (f" (not finished: to t = {partial:.3f} s)" if partial is not None else "")
-            rows.append([label, (records[key].get("summary") or {}).get("particles"), f"{x:g}",
+            rows.append([label, (records[key].get("summary") or {}).get("particles"),
+                         flat.get(f"{p}.out_particles"), f"{x:g}",
                          flat.get(f"{q}.comparable_until_s"), flat.get(f"{q}.compared_until_s"),
                          flat.get(f"{q}.rms_error_over_H"), flat.get(f"{q}.max_error_over_H"),
                          flat.get(f"{q}.mean_error_over_H")])
-    d.table(["dx", "particles", "gauge x (m)", "comparable until t (s)", "compared until t (s)", "RMS error / H",
+    d.table(["dx", "particles", "out", "gauge x (m)", "comparable until t (s)", "compared until t (s)", "RMS error / H",
              "max error / H", "mean error / H"], rows)
     if "marin" in figures:
         d.img(figures["marin"], "MARIN gauges")
