@@ -75,43 +75,53 @@ def _body_force(m, kind, fbx, fby):
 
 
 @njit(cache=True)
-def _first_bad(x, y, u, v, rho, kind, n, rho0, ratio):
-    """Index and code of the first particle that is non-finite (1) or whose density ratio
-    rho/rho0 leaves [1/ratio, ratio] (3), among the first n (real) particles; (-1, 0) if none."""
+def _first_non_finite(x, y, u, v, rho, n):
+    """Index of the first of the first n (real) particles with a non-finite position, velocity
+    or density; -1 if none."""
     for i in range(n):
         if not (np.isfinite(x[i]) and np.isfinite(y[i]) and np.isfinite(u[i])
                 and np.isfinite(v[i]) and np.isfinite(rho[i])):
-            return i, 1
-        if kind[i] == FLUID:
-            r = rho[i] / rho0
-            if r > ratio or r < 1.0 / ratio:
-                return i, 3
-    return -1, 0
+            return i
+    return -1
 
 
 @njit(cache=True)
-def _retire_outside(x, y, u, v, rho, p, kind, n, xmin, xmax, ymin, ymax, park_x, park_y, rho0):
-    """Retire the FLUID particles (of the first n) outside [xmin, xmax] x [ymin, ymax]: kind OUT,
-    at rest at (park_x, park_y) with rho0 and p = 0. Returns (count, x, y) with the position of
-    the first one retired (nan if none). A non-finite position is not 'outside' (the finite check
-    reports it)."""
-    count = 0
-    x_first = np.nan
-    y_first = np.nan
+def _retire(x, y, u, v, rho, p, kind, n, xmin, xmax, ymin, ymax, rho_lo, rho_hi, park_x, park_y, rho0):
+    """Retire the FLUID particles (of the first n) outside [xmin, xmax] x [ymin, ymax] or with a
+    density outside [rho_lo, rho_hi]: kind OUT, at rest at (park_x, park_y) with rho0 and p = 0.
+    Returns (left, dense, first): how many left the domain, how many had their density out of
+    range, and the index of the first retired (-1 if none; its position and density are
+    returned before it is parked). Non-finite values are left for the finite check to report."""
+    left = 0
+    dense = 0
+    first = -1
+    xf = np.nan
+    yf = np.nan
+    rf = np.nan
     for i in range(n):
-        if kind[i] == FLUID and (x[i] < xmin or x[i] > xmax or y[i] < ymin or y[i] > ymax):
-            if count == 0:
-                x_first = x[i]
-                y_first = y[i]
-            count += 1
-            kind[i] = OUT
-            x[i] = park_x
-            y[i] = park_y
-            u[i] = 0.0
-            v[i] = 0.0
-            rho[i] = rho0
-            p[i] = 0.0
-    return count, x_first, y_first
+        if kind[i] != FLUID:
+            continue
+        outside = x[i] < xmin or x[i] > xmax or y[i] < ymin or y[i] > ymax
+        bad_rho = rho[i] < rho_lo or rho[i] > rho_hi
+        if not (outside or bad_rho):
+            continue
+        if outside:
+            left += 1
+        else:
+            dense += 1
+        if first < 0:
+            first = i
+            xf = x[i]
+            yf = y[i]
+            rf = rho[i]
+        kind[i] = OUT
+        x[i] = park_x
+        y[i] = park_y
+        u[i] = 0.0
+        v[i] = 0.0
+        rho[i] = rho0
+        p[i] = 0.0
+    return left, dense, first, xf, yf, rf
 
 
 def _take_into(a: np.ndarray, order: np.ndarray, scratch: dict) -> np.ndarray:
@@ -130,8 +140,9 @@ class Simulation:
     dx      particle spacing (m); h = scheme.h_factor * dx
     c0      speed of sound (m/s)
     domain  (xmin, xmax, ymin, ymax) box the fluid stays in (m); a fluid particle more than 2h
-            outside it is retired as OUT (``slamsph.state``), and the run stops as unstable
-            when more than ``max_out_fraction`` of the fluid particles are out (0: the first)
+            outside it, or with rho/rho0 beyond ``density_ratio_limit`` (or its inverse), is
+            retired as OUT (``slamsph.state``), and the run stops as unstable when more than
+            ``max_out_fraction`` of the fluid particles are out (0: at the first)
     """
 
     def __init__(
@@ -164,7 +175,9 @@ class Simulation:
         self.integrator = integrator or INTEGRATORS[self.config.integrator]()
         self.density_ratio_limit = density_ratio_limit
         self.max_out_fraction = max_out_fraction
-        self.first_out = None  # (t, x, y) of the first particle retired in this session
+        self.first_out = None  # when and which particle was first retired in this session
+        self.out_left = 0  # particles retired in this session: left the domain
+        self.out_density = 0  # ... had a density ratio beyond the limit
         self.t = 0.0
         self.step_count = 0
         self.n_real = particles.n  # particles past n_real are mirror ghosts
@@ -337,33 +350,38 @@ class Simulation:
             setattr(w, name, _take_into(getattr(w, name), order, scratch))
 
     def check(self) -> None:
-        """Retire the fluid particles that left the domain (by more than 2h); raise
-        InstabilityError if more than max_out_fraction of the fluid is out, if a particle is
-        non-finite or has a density ratio beyond the limit, or if dt collapsed below its floor."""
+        """Retire as OUT the fluid particles that left the domain (by more than 2h) or whose
+        density ratio rho/rho0 left [1/limit, limit] (spray torn apart; DualSPHysics excludes
+        such particles the same way, its RhopOut); raise InstabilityError if more than
+        max_out_fraction of the fluid is out, if a value is non-finite, or if dt collapsed
+        below its floor."""
         p = self.particles
         n = self.n_real
         xmin, xmax, ymin, ymax = self.domain
         m = 2 * self.h
         where = f"at step {self.step_count}, t = {self.t:.6g} s"
-        count, x_out, y_out = _retire_outside(p.x, p.y, p.u, p.v, p.rho, p.p, p.kind, n, xmin - m, xmax + m,
-                                              ymin - m, ymax + m, self._park[0], self._park[1], self.rho0)
-        if count:
+        i = _first_non_finite(p.x, p.y, p.u, p.v, p.rho, n)
+        if i >= 0:
+            raise InstabilityError(f"non-finite value {where}: particle {i} "
+                                   f"(x={p.x[i]}, y={p.y[i]}, u={p.u[i]}, v={p.v[i]}, rho={p.rho[i]})")
+        lim = self.density_ratio_limit
+        left, dense, i, x_out, y_out, rho_out = _retire(
+            p.x, p.y, p.u, p.v, p.rho, p.p, p.kind, n, xmin - m, xmax + m, ymin - m, ymax + m,
+            self.rho0 / lim, self.rho0 * lim, self._park[0], self._park[1], self.rho0)
+        if left or dense:
+            self.out_left += left
+            self.out_density += dense
+            what = (f"particle {i} at (x, y) = ({x_out:.4g}, {y_out:.4g}) with rho/rho0 = "
+                    f"{rho_out / self.rho0:.4g}")
             if self.first_out is None:
-                self.first_out = (self.t, x_out, y_out)
+                self.first_out = {"t": self.t, "step": self.step_count, "particle": what}
             n_out = self.out_count()
             n_fluid = n_out + int(np.count_nonzero(p.kind[:n] == FLUID))
             if n_out > self.max_out_fraction * n_fluid:
                 raise InstabilityError(
-                    f"{n_out} of {n_fluid} fluid particles left the domain (more than the limit "
-                    f"max_out_fraction = {self.max_out_fraction:g}); the last {count} {where}, one at "
-                    f"(x, y) = ({x_out:.4g}, {y_out:.4g})")
-        i, code = _first_bad(p.x, p.y, p.u, p.v, p.rho, p.kind, n, self.rho0, self.density_ratio_limit)
-        if code == 1:
-            raise InstabilityError(f"non-finite value {where}: particle {i} "
-                                   f"(x={p.x[i]}, y={p.y[i]}, u={p.u[i]}, v={p.v[i]}, rho={p.rho[i]})")
-        if code == 3:
-            raise InstabilityError(f"density ratio rho/rho0 = {p.rho[i] / self.rho0:.4g} of particle {i} "
-                                   f"beyond the limit {self.density_ratio_limit} {where}")
+                    f"{n_out} of {n_fluid} fluid particles are out, more than max_out_fraction = "
+                    f"{self.max_out_fraction:g} ({left} left the domain and {dense} had a density ratio "
+                    f"beyond the limit {lim} {where}; the first: {what})")
         if not math.isfinite(self.dt) or self.dt < self.dt_floor:
             raise InstabilityError(f"time step dt = {self.dt:.3g} s fell below its floor {self.dt_floor:.3g} s {where}")
 

@@ -1,6 +1,7 @@
-"""Fluid particles that leave the domain are retired as OUT (``slamsph.state``): parked at rest
-outside the neighbour grid, inert for the rest of the fluid, counted; the run stops when more
-than ``max_out_fraction`` of the fluid is out, and a non-finite particle is never retired."""
+"""Fluid particles that leave the domain, or whose density ratio leaves the limit, are retired as
+OUT (``slamsph.state``): parked at rest outside the neighbour grid, inert for the rest of the
+fluid, counted; the run stops when more than ``max_out_fraction`` of the fluid is out, and a
+non-finite particle is never retired."""
 
 import dataclasses
 
@@ -45,7 +46,7 @@ def test_retired_particles_are_parked_at_rest_and_counted():
     xp, yp = p.x[out][0], p.y[out][0]
     g = sim.grid
     assert xp > g.xmin + g.ncx * g.cell_size and yp > g.ymin + g.ncy * g.cell_size
-    assert sim.first_out[0] == 0.0 and sim.first_out[1] > sim.domain[1]
+    assert sim.first_out["t"] == 0.0 and sim.out_left == 3 and sim.out_density == 0
     for _ in range(20):
         sim.step()
     sim.check()
@@ -72,12 +73,30 @@ def test_retired_particles_do_not_touch_the_fluid():
 
 def test_more_out_than_the_limit_stops_the_run():
     sim = _sim(3, max_out_fraction=0.0)
-    with pytest.raises(InstabilityError, match="3 of .* fluid particles left the domain"):
+    with pytest.raises(InstabilityError, match="3 of .* fluid particles are out.*3 left the domain"):
         sim.check()
     n = _sim(0, max_out_fraction=0.0).particles.count(FLUID)
     _sim(3, max_out_fraction=3.5 / n).check()  # 3 of n + 3 is within the limit
     with pytest.raises(InstabilityError, match="left the domain"):
         _sim(3, max_out_fraction=2.5 / n).check()
+
+
+def test_a_particle_with_its_density_out_of_range_is_retired():
+    sim = _sim(0, max_out_fraction=0.01)
+    fluid = np.flatnonzero(sim.particles.kind == FLUID)
+    a, b, c = fluid[:3]
+    lim = sim.density_ratio_limit
+    sim.particles.rho[a] = 0.99 * sim.rho0 / lim  # torn apart
+    sim.particles.rho[b] = 1.01 * sim.rho0 * lim  # crushed
+    sim.particles.rho[c] = 1.01 * sim.rho0 / lim  # within the limit
+    sim.check()
+    kind = sim.particles.kind
+    assert kind[a] == OUT and kind[b] == OUT and kind[c] == FLUID
+    assert sim.out_density == 2 and sim.out_left == 0
+    sim = _sim(0, max_out_fraction=0.0)
+    sim.particles.rho[a] = 0.99 * sim.rho0 / lim
+    with pytest.raises(InstabilityError, match="1 had a density ratio beyond the limit"):
+        sim.check()
 
 
 def test_a_non_finite_particle_is_reported_not_retired():
