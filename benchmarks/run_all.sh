@@ -16,6 +16,13 @@ for sps in current lagged; do
         --set scheme.sps_gradient=$sps --json
   done
 done > "$OUT/dam_break.jsonl"
+# the terms of the DualSPHysics run: Wendland, artificial viscosity, density diffusion,
+# symplectic (Verlet-like) integrator, no SPS, no XSPH
+for t in 1 2; do
+  $PY -m slamsph.cli bench --case dam-break --steps "$STEPS" --threads $t \
+      --set scheme.kernel=wendland --set scheme.viscosity=artificial --set scheme.sps=false \
+      --set scheme.xsph_eps=0 --set scheme.integrator=symplectic --json
+done > "$OUT/dam_break_dualsphysics_terms.jsonl"
 for c in still-water wedge; do
   $PY -m slamsph.cli bench --case $c --steps "$STEPS" --threads 2 --json
 done > "$OUT/other_cases.jsonl"

@@ -151,8 +151,13 @@ def run_case(case, out: str | Path, *, force: bool = False, quiet: bool = False,
         for r in recorders.values():
             r.sample(sim)
 
+    # wall time of the sessions before this one (a resumed run), as far as checkpoints recorded it
+    wall_before = float(ckpt.meta.get("wall_time_total_s") or 0.0) if ckpt else 0.0
+    wall_known = ckpt is None or ckpt.meta.get("wall_time_total_s") is not None
+
     def write_checkpoint(name=ckpt_io.CHECKPOINT, status="running"):
         meta = {"config": config_text, "status": status, "slamsph_version": __version__,
+                "wall_time_total_s": wall_before + time.perf_counter() - t_start,
                 "probe_next_time": sched.next_time,
                 "csv_rows": {n: r.log.rows for n, r in recorders.items()},
                 "hooks": [h.checkpoint_state() if hasattr(h, "checkpoint_state") else None
@@ -235,6 +240,8 @@ def run_case(case, out: str | Path, *, force: bool = False, quiet: bool = False,
         "checkpoint_bytes": checkpoint_bytes,
         "t_end": sim.t,
         "wall_time_s": time.perf_counter() - t_start,
+        # all sessions of a resumed run; None when an earlier checkpoint did not record its own
+        "wall_time_total_s": (wall_before + time.perf_counter() - t_start) if wall_known else None,
         "loop_time_s": loop_time,
         "particle_steps_per_second": (n * (sim.step_count - steps_start) / loop_time
                                       if loop_time > 0 else None),

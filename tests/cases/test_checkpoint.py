@@ -45,6 +45,11 @@ def test_resume_is_bitwise_identical(tmp_path):
     for name in ("front.csv", "frames.pvd"):
         assert (tmp_path / "a" / name).read_text() == (tmp_path / "b" / name).read_text(), name
     assert resumed.summary["resumed_from_step"] == 100
+    # the wall time counts both sessions: the first one's, as its checkpoint recorded it, and this one's
+    first = ck.meta["wall_time_total_s"]
+    assert 0 < first <= half.summary["wall_time_s"]
+    s = resumed.summary
+    assert s["wall_time_total_s"] == pytest.approx(first + s["wall_time_s"], rel=1e-9)
 
 
 def _csv_is_complete(path, ncols):

@@ -43,6 +43,19 @@ def test_fourtakas_diffusion_leaves_a_hydrostatic_column_alone():
     assert rates["fourtakas"][1] < 0.1 * rates["molteni"][1], rates
 
 
+@pytest.mark.parametrize("a", [1 / 7, 1 / 3, 1.0])
+def test_hydrostatic_density_ratio_series_matches_the_power(a):
+    """The Taylor series used for (1 + x)^(1/gamma) - 1 at small x (``physics.continuity``) against
+    expm1(a log1p(x)), which is accurate to round-off; the power beyond |x| = 1e-3."""
+    from slamsph.physics.continuity import _hydrostatic_ratio_minus_one
+
+    x = np.concatenate([-np.logspace(-9, -0.5, 60), np.logspace(-9, 1, 60)])
+    exact = np.expm1(a * np.log1p(x))
+    got = np.array([_hydrostatic_ratio_minus_one(v, a) for v in x])
+    np.testing.assert_allclose(got, exact, rtol=1e-9, atol=0)
+    assert _hydrostatic_ratio_minus_one(-1.5, a) == 0.0  # no column below a vacuum
+
+
 def test_symplectic_and_predictor_corrector_agree_on_a_dam_break():
     """Two second-order integrators of the same equations: after 60 steps of a dam break their
     particles are within a small fraction of dx of each other."""

@@ -50,3 +50,18 @@ def _run_metrics(plan, records, key, fn, problems, log=None, partial_csv=None):
         if log is not None:
             log(traceback.format_exc())
         return None
+
+
+def _run_wall(s: dict):
+    """Wall time (s) of a run over all its sessions (a resumed run) where its checkpoints recorded
+    it, else of its last session."""
+    total = s.get("wall_time_total_s")
+    return total if total is not None else s.get("wall_time_s")
+
+
+def _run_wall_text(s: dict):
+    """The runs table's cell: says when only the last session of a resumed run is known."""
+    if s.get("wall_time_total_s") is None and s.get("resumed_from_step"):
+        w = s.get("wall_time_s")
+        return f"{w:.0f} (last session only)" if w is not None else None
+    return _run_wall(s)

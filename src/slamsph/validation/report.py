@@ -17,7 +17,7 @@ from ..io.files import atomic_write_json, atomic_write_text
 from . import metrics as M
 from .plan import MODES, WEDGE_AVG_HALF, WEDGE_AVG_SPACING, WEDGE_FRACTIONS, _dx_tag
 from .document import Doc, _cell, _pct  # noqa: F401
-from .records import _case, _ok, _run_metrics  # noqa: F401  (findings and figures import them from here)
+from .records import _case, _ok, _run_metrics, _run_wall, _run_wall_text  # noqa: F401  (findings and figures import them from here)
 from .findings import _findings, _tau_of  # noqa: F401
 from .figures import (_fig_cylinder, _fig_front, _fig_marin, _fig_resolution, _fig_sensitivity, _fig_wedge_force,  # noqa: F401
                       _fig_wedge_probes, _fig_wedge_profiles, plan_mm_ratio)
@@ -170,7 +170,7 @@ def collect(plan, records, log=print):
             flat[f"drop30.{k}"] = v
     for key, r in records.items():
         s = r.get("summary") or {}
-        flat[f"run.{key}.wall_time_s"] = s.get("wall_time_s")
+        flat[f"run.{key}.wall_time_s"] = _run_wall(s)
         flat[f"run.{key}.particles"] = s.get("particles")
         flat[f"run.{key}.steps"] = s.get("steps")
         flat[f"run.{key}.c0"] = s.get("c0")
@@ -225,7 +225,7 @@ def write_report(out, plan, records, *, pipeline_wall_s: float, log=print) -> di
 
     version = code_version()
     now = _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
-    run_wall = sum((r.get("summary") or {}).get("wall_time_s") or 0.0 for r in records.values())
+    run_wall = sum(_run_wall(r.get("summary") or {}) or 0.0 for r in records.values())
     meta = {
         "mode": plan.mode, "created_utc": now, "code_version": version,
         "pipeline_wall_s": pipeline_wall_s, "sum_of_run_wall_s": run_wall,
@@ -270,7 +270,8 @@ def build_doc(plan, records, flat, theories, figures, target_rows, meta) -> Doc:
         f"machine: {meta['machine']['cpus']} CPUs, {meta['machine']['platform']}, Python {meta['machine']['python']}, "
         f"NUMBA_NUM_THREADS = {meta['machine']['numba_threads']}",
         f"pipeline wall time (this invocation, resumed runs count 0): {meta['pipeline_wall_s']:.0f} s; "
-        f"sum of the runs' own wall times: {meta['sum_of_run_wall_s']:.0f} s",
+        f"sum of the runs' own wall times: {meta['sum_of_run_wall_s']:.0f} s (all sessions of a resumed run "
+        f"where its checkpoints recorded them; the runs table marks those known for the last session only)",
     ])
     if quick:
         d.p("QUICK MODE: every run is far coarser than the seed study (see the run table). The targets of issue 5 "
@@ -467,7 +468,7 @@ def build_doc(plan, records, flat, theories, figures, target_rows, meta) -> Doc:
         s = r.get("summary") or {}
         c = plan.runs[key].case
         rows.append([key, r["label"], s.get("particles"), s.get("steps"), c.dx, c.t_end, s.get("c0"),
-                     c.scheme.density_filter, c.scheme.diffusion, s.get("wall_time_s"), s.get("threads"),
+                     c.scheme.density_filter, c.scheme.diffusion, _run_wall_text(s), s.get("threads"),
                      s.get("status", r.get("error", "missing")), "resumed" if r.get("resumed") else "run now"])
     d.table(["key", "run", "particles", "steps", "dx (m)", "t_end (s)", "c0 (m/s)", "density filter", "diffusion",
              "wall (s)", "threads", "status", ""], rows)
