@@ -89,9 +89,10 @@ def _first_non_finite(x, y, u, v, rho, n):
 def _retire(x, y, u, v, rho, p, kind, n, xmin, xmax, ymin, ymax, rho_lo, rho_hi, park_x, park_y, rho0):
     """Retire the FLUID particles (of the first n) outside [xmin, xmax] x [ymin, ymax] or with a
     density outside [rho_lo, rho_hi]: kind OUT, at rest at (park_x, park_y) with rho0 and p = 0.
-    Returns (left, dense, first): how many left the domain, how many had their density out of
-    range, and the index of the first retired (-1 if none; its position and density are
-    returned before it is parked). Non-finite values are left for the finite check to report."""
+    Returns (left, dense, first, x, y, rho): how many left the domain, how many had their
+    density out of range, the index of the first retired (-1 if none) and its position and
+    density before it was parked (nan if none). Non-finite values are left for the finite check
+    to report."""
     left = 0
     dense = 0
     first = -1
@@ -387,7 +388,7 @@ class Simulation:
 
     # -- measurements ----------------------------------------------------------------------
     def out_count(self) -> int:
-        """Number of fluid particles retired as OUT (they left the domain)."""
+        """Number of fluid particles retired as OUT (they left the domain or their density range)."""
         return int(np.count_nonzero(self.particles.kind[:self.n_real] == OUT))
 
     def body_force(self) -> tuple[float, float]:
