@@ -222,6 +222,7 @@ def run_case(case, out: str | Path, *, force: bool = False, quiet: bool = False,
     p = sim.particles
     n = sim.n_real
     kinds = p.kind[:n]
+    wall = time.perf_counter() - t_start
     summary = {
         "case": case.name,
         "status": status,
@@ -239,9 +240,9 @@ def run_case(case, out: str | Path, *, force: bool = False, quiet: bool = False,
         "resumed_from_step": steps_start if ckpt else None,
         "checkpoint_bytes": checkpoint_bytes,
         "t_end": sim.t,
-        "wall_time_s": time.perf_counter() - t_start,
+        "wall_time_s": wall,
         # all sessions of a resumed run; None when an earlier checkpoint did not record its own
-        "wall_time_total_s": (wall_before + time.perf_counter() - t_start) if wall_known else None,
+        "wall_time_total_s": (wall_before + wall) if wall_known else None,
         "loop_time_s": loop_time,
         "particle_steps_per_second": (n * (sim.step_count - steps_start) / loop_time
                                       if loop_time > 0 else None),
