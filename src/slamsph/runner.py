@@ -19,7 +19,7 @@ from .io.toml import dumps as toml_dumps
 from .progress import Progress
 from .schedules import StepInterval, TimeInterval
 from .simulation import InstabilityError, Simulation
-from .state import BODY, FLUID, OUT, WALL
+from .state import BODY, FLUID, WALL
 
 
 class RunFolderExists(FileExistsError):
@@ -233,7 +233,7 @@ def run_case(case, out: str | Path, *, force: bool = False, quiet: bool = False,
         "wall_particles": int((kinds == WALL).sum()),
         "body_particles": int((kinds == BODY).sum()),
         "mirror_ghosts": p.n - n,
-        "out_particles": int((kinds == OUT).sum()),
+        "out_particles": sim.out_count(),
         "out_this_session": {"left_domain": sim.out_left, "density_out_of_range": sim.out_density,
                              "first": sim.first_out},
         "steps": sim.step_count,
