@@ -84,6 +84,40 @@ def row_range(cell_start, c, dyc, ncx):
     return cell_start[lo], cell_start[hi]
 
 
+@njit(inline="always", cache=True)
+def chunk_capacity(lo, hi, cell_of, cell_start, ncx):
+    """The largest number of candidates (particles in the 3x3 cells around its own) of the
+    particles lo..hi-1: the size of a neighbour buffer that serves all of them."""
+    cap = 0
+    for i in range(lo, hi):
+        total = 0
+        for dyc in range(-1, 2):
+            start, stop = row_range(cell_start, cell_of[i], dyc, ncx)
+            total += stop - start
+        cap = max(cap, total)
+    return cap
+
+
+@njit(inline="always", cache=True)
+def neighbours_within(xi, yi, c, x, y, cell_start, order, ncx, radius2, tiny2, out):
+    """Write to ``out`` the indices of the particles j in the 3x3 cells around cell c with
+    tiny2 <= |r - r_j|^2 < radius2 (tiny2 > 0 leaves out the particle itself); returns their
+    count. Branch-free (every candidate is written, the count advances only for a neighbour),
+    so the pair loops that follow run over neighbours only, with no test per pair, which lets
+    LLVM vectorise them."""
+    cnt = 0
+    for dyc in range(-1, 2):
+        start, stop = row_range(cell_start, c, dyc, ncx)
+        for k in range(start, stop):
+            j = order[k]
+            dx = xi - x[j]
+            dy = yi - y[j]
+            r2 = dx * dx + dy * dy
+            out[cnt] = j
+            cnt += (r2 < radius2) & (r2 >= tiny2)
+    return cnt
+
+
 @njit(cache=True)
 def bin_particles(x, y, xmin, ymin, inv_cell, ncx, ncy, cell_of, cell_start, order, counts):
     """Counting sort of particles into cells: fills cell_of, cell_start and order (O(n))."""

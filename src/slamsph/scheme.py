@@ -46,7 +46,7 @@ VISCOSITY_TERMS = {
     "none": momentum.no_viscosity,
 }
 DIFFUSION_TERMS = {"none": continuity.no_diffusion, "molteni": continuity.molteni_diffusion,
-                   "fourtakas": continuity.fourtakas_diffusion}
+                   "fourtakas": continuity.fourtakas_diffusion_exact}
 FILTER_TERMS = {"mls": filters.mls_density, "shepard": filters.shepard_density}
 
 
@@ -101,7 +101,26 @@ class Scheme:
 
 
 @lru_cache(maxsize=None)
-def build_scheme(config: SchemeConfig) -> Scheme:
+def hydrostatic_x_max(config: SchemeConfig, *, dx: float, c0: float) -> float:
+    """The largest |x| = gamma g |y_i - y_j| / c0^2 of the Fourtakas term within a kernel
+    support (``slamsph.physics.continuity``)."""
+    h = config.h_factor * dx
+    return config.gamma * abs(config.gravity) * get_kernel(config.kernel).support * h / (c0 * c0)
+
+
+def diffusion_term(config: SchemeConfig, *, dx: float | None = None, c0: float | None = None):
+    """The njit density-diffusion term: Fourtakas's in its series form where the run's
+    x_max <= continuity.SERIES_LIMIT (known only with dx and c0), else with the power."""
+    if config.diffusion != "fourtakas":
+        return DIFFUSION_TERMS[config.diffusion]
+    if dx is not None and c0 is not None and hydrostatic_x_max(config, dx=dx, c0=c0) <= continuity.SERIES_LIMIT:
+        return continuity.fourtakas_diffusion
+    return continuity.fourtakas_diffusion_exact
+
+
+def build_scheme(config: SchemeConfig, *, dx: float | None = None, c0: float | None = None) -> Scheme:
+    """The compiled loops of ``config``; with the run's dx and c0 a term may take a cheaper exact
+    form (see ``diffusion_term``)."""
     config.validate()
     kernel = get_kernel(config.kernel)
     sps = turbulence.sps_term if config.sps else turbulence.no_sps
@@ -112,7 +131,7 @@ def build_scheme(config: SchemeConfig) -> Scheme:
         backend = cpu
     rates = backend.make_rates_loop(
         kernel.fw, kernel.w, kernel.support,
-        VISCOSITY_TERMS[config.viscosity], sps, DIFFUSION_TERMS[config.diffusion],
+        VISCOSITY_TERMS[config.viscosity], sps, diffusion_term(config, dx=dx, c0=c0),
         xsph.xsph_term if config.xsph_eps > 0 else xsph.no_xsph,
         turbulence.velocity_gradient_term if lagged else None,
     )

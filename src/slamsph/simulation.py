@@ -163,7 +163,7 @@ class Simulation:
     ):
         self.particles = particles
         self.config = scheme_config.validate()
-        self.scheme = build_scheme(scheme_config)
+        self.scheme = build_scheme(scheme_config, dx=dx, c0=c0)
         self.dx = dx
         self.c0 = c0
         self.h = scheme_config.h_factor * dx

@@ -87,3 +87,48 @@ def test_lagged_sps_stays_close_to_the_two_pass_scheme():
     ta = a.work.txx[ia][fa]
     tb = b.work.txx[ib][fa]
     assert np.max(np.abs(ta - tb)) <= 0.05 * np.max(np.abs(ta)) + 1e-12
+
+
+def test_the_bit_pattern_maximum_is_the_float_maximum():
+    """The pair loops take max_j mu_ij (mu >= 0) over the int64 bit patterns of the values
+    (``backends.simd``): the same number, exactly, for zeros, subnormals, ordinary values and
+    +inf; and a NaN comes out as the maximum instead of vanishing."""
+    from numba import njit
+
+    from slamsph.backends.simd import as_bits, from_bits
+
+    @njit
+    def bit_max(a):
+        best = 0
+        for v in a:
+            best = max(best, as_bits(abs(v)))
+        return from_bits(best)
+
+    rng = np.random.default_rng(5)
+    for a in (rng.exponential(1.0, 1000), np.array([0.0, 5e-324, 1e-310, 2.5, 1e300]),
+              rng.uniform(0, 1, 17) * 10.0 ** rng.integers(-300, 300, 17), np.array([0.0])):
+        assert bit_max(a) == np.max(np.abs(a))
+    assert bit_max(np.array([1.0, np.inf, 3.0])) == np.inf
+    assert np.isnan(bit_max(np.array([1.0, np.nan, np.inf])))
+    assert bit_max(np.array([-4.0, 2.0])) == 4.0  # the loops pass abs(); signs are dropped
+
+
+def test_the_pair_loops_are_vectorised():
+    """The per-particle pair sums of the rates and SPS passes compile to SIMD loops (AVX2
+    gathers or wider); a scalar loop here means a term added a branch or a call LLVM cannot
+    vectorise (a power, a float max, a ZeroDivisionError check), a 1.4x loss (issue 6)."""
+    import re
+
+    sim = make_sim()
+    sim.step()
+    checked = 0
+    for loop in (sim.scheme.rates, sim.scheme.sps_pass):
+        py = loop.py_func
+        inner = dict(zip(py.__code__.co_freevars, [c.cell_contents for c in py.__closure__]))
+        for name in ("fluid_sums", "gradient_sums"):
+            if name in inner:
+                asm = "\n".join(inner[name].inspect_asm().values())
+                if not re.search(r"\bvgather|\bvmulpd\s+%[yz]mm", asm):
+                    pytest.fail(f"{name} is not vectorised")
+                checked += 1
+    assert checked == 2

@@ -57,3 +57,47 @@ def test_counting_sort_is_a_permutation_grouped_by_cell():
     bf = brute(x, y, 0.07)
     expect = np.bincount([i for i, _ in bf], minlength=x.size)
     assert np.array_equal(counts, expect)
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    n=st.integers(1, 150),
+    seed=st.integers(0, 2**31 - 1),
+    radius=st.floats(0.02, 0.4),
+    spread=st.floats(0.05, 2.0),
+)
+def test_the_compacted_neighbour_list_is_the_brute_force_set(n, seed, radius, spread):
+    """``neighbours_within`` (the solver's branch-free candidate scan) writes exactly the
+    brute-force neighbours of each particle, the particle itself excluded, into a buffer of
+    ``chunk_capacity`` entries, which never overflows."""
+    from numba import njit
+
+    from slamsph.neighbors import chunk_capacity, neighbours_within
+
+    @njit
+    def lists(x, y, cell_of, cell_start, order, ncx, radius2, out, counts):
+        n = x.shape[0]
+        cap = chunk_capacity(0, n, cell_of, cell_start, ncx)
+        for i in range(n):
+            buf = np.full(cap, -1, np.int64)
+            cnt = neighbours_within(x[i], y[i], cell_of[i], x, y, cell_start, order, ncx,
+                                    radius2, 1e-30, buf)
+            counts[i] = cnt
+            out[i, :cnt] = buf[:cnt]
+        return cap
+
+    rng = np.random.default_rng(seed)
+    x = rng.uniform(-spread, spread, n)
+    y = rng.uniform(0, spread, n)
+    grid = CellGrid.covering(x.min(), x.max(), y.min(), y.max(), radius)
+    cl = CellList.allocate(grid, n)
+    cl.build(x, y)
+    out = np.full((n, n), -1, np.int64)
+    counts = np.zeros(n, np.int64)
+    cap = lists(x, y, cl.cell_of, cl.cell_start, cl.order, grid.ncx, radius * radius, out, counts)
+    assert cap <= n
+    got = {(i, int(j)) for i in range(n) for j in out[i, :counts[i]]}
+    assert sum(counts) == len(got)  # no neighbour twice
+    expect = {(i, j) for i, j in brute(x, y, radius)
+              if (x[i] - x[j]) ** 2 + (y[i] - y[j]) ** 2 >= 1e-30}
+    assert got == expect

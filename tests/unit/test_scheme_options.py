@@ -45,15 +45,37 @@ def test_fourtakas_diffusion_leaves_a_hydrostatic_column_alone():
 
 @pytest.mark.parametrize("a", [1 / 7, 1 / 3, 1.0])
 def test_hydrostatic_density_ratio_series_matches_the_power(a):
-    """The Taylor series used for (1 + x)^(1/gamma) - 1 at small x (``physics.continuity``) against
-    expm1(a log1p(x)), which is accurate to round-off; the power beyond |x| = 1e-3."""
-    from slamsph.physics.continuity import _hydrostatic_ratio_minus_one
+    """The binomial series used for (1 + x)^(1/gamma) - 1 where |x| <= SERIES_LIMIT
+    (``physics.continuity``) against expm1(a log1p(x)), which is accurate to round-off: within
+    the 5e-12 bound of its docstring; the exact form everywhere, 0 below a vacuum."""
+    from slamsph.physics.continuity import SERIES_LIMIT, hydrostatic_ratio_exact, hydrostatic_ratio_series
 
-    x = np.concatenate([-np.logspace(-9, -0.5, 60), np.logspace(-9, 1, 60)])
+    x = np.concatenate([-np.logspace(-9, np.log10(SERIES_LIMIT), 60), np.logspace(-9, np.log10(SERIES_LIMIT), 60)])
     exact = np.expm1(a * np.log1p(x))
-    got = np.array([_hydrostatic_ratio_minus_one(v, a) for v in x])
-    np.testing.assert_allclose(got, exact, rtol=1e-9, atol=0)
-    assert _hydrostatic_ratio_minus_one(-1.5, a) == 0.0  # no column below a vacuum
+    got = np.array([hydrostatic_ratio_series(v, a) for v in x])
+    np.testing.assert_allclose(got, exact, rtol=5e-12, atol=0)
+    wide = np.concatenate([-np.logspace(-9, -0.5, 40), np.logspace(-9, 1, 40)])
+    got = np.array([hydrostatic_ratio_exact(v, a) for v in wide])
+    np.testing.assert_allclose(got, np.expm1(a * np.log1p(wide)), rtol=5e-12, atol=0)
+    assert hydrostatic_ratio_exact(-1.5, a) == 0.0  # no column below a vacuum
+    if a < 1.0:  # the series is what it claims only within its limit
+        assert abs(hydrostatic_ratio_series(0.5, a) / np.expm1(a * np.log1p(0.5)) - 1.0) > 1e-6
+
+
+def test_the_scheme_uses_the_series_only_within_its_limit():
+    """x_max = gamma g 2h / c0^2: the series form where it is <= 0.05, the power beyond, and the
+    power when dx and c0 are not given."""
+    from slamsph.physics import continuity
+    from slamsph.scheme import diffusion_term, hydrostatic_x_max
+
+    cfg = SchemeConfig()  # Fourtakas diffusion, gamma 7, h = 1.3 dx
+    dx = 0.01
+    assert hydrostatic_x_max(cfg, dx=dx, c0=20.0) == pytest.approx(7 * 9.81 * 2 * 1.3 * dx / 400.0)
+    assert diffusion_term(cfg, dx=dx, c0=20.0) is continuity.fourtakas_diffusion
+    c0_limit = (7 * 9.81 * 2 * 1.3 * dx / continuity.SERIES_LIMIT) ** 0.5  # 1.89 m/s
+    assert diffusion_term(cfg, dx=dx, c0=0.9 * c0_limit) is continuity.fourtakas_diffusion_exact
+    assert diffusion_term(cfg) is continuity.fourtakas_diffusion_exact
+    assert diffusion_term(SchemeConfig(diffusion="molteni"), dx=dx, c0=20.0) is continuity.molteni_diffusion
 
 
 def test_symplectic_and_predictor_corrector_agree_on_a_dam_break():

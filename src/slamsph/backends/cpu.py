@@ -6,12 +6,22 @@ The factories take the njit physics terms chosen by ``slamsph.scheme`` and retur
 loop; they are cached by the identity of those terms (in the process: numba's on-disk cache
 cannot key closures over other compiled functions, so each process compiles them once).
 
-Speed (issue 6): per pair the loops compute sqrt(r^2) once, the kernel gradient factor
-fw = (dW/dr)/r without a division where the kernel allows it (``Kernel.fw``), and
-1/(r^2 + eta^2) once for all terms; per particle p/rho^2 (``pr``, with the pressure) and
-tau/rho^2 (with the SPS stress) are stored, so the pair terms need no division by rho_j^2.
-Boundary particles run a separate, shorter inner loop (continuity and signal speed only).
-The integrator's per-particle updates (fused with the equation of state) are in
+Speed (issue 6): the rates and SPS passes work in two steps per particle. First the candidates
+of its 3x3 cells are scanned without a branch (``neighbours.neighbours_within``) and its
+neighbours (about 21 of about 61 candidates) written to a buffer; then one loop over that buffer
+sums every pair term with no test per pair (``fluid_sums``, ``gradient_sums``), which LLVM
+vectorises (4 pairs per AVX2 instruction, gathers for the neighbour's values). That needs
+reassociation of the sums (``PAIR_FASTMATH``: a round-off change, tested against the scalar
+code's answers in ``tests/unit/test_backend_golden.py``), numpy's error model (no
+ZeroDivisionError check per division), the signal-speed maximum over integer bit patterns
+(``backends.simd``) and terms without a call LLVM cannot vectorise (the Fourtakas term's power:
+``physics.continuity``). Dam break, default scheme, 1 thread: the rates pass 88 -> 61 ms.
+Per pair the loops compute sqrt(r^2) once, the kernel gradient factor fw = (dW/dr)/r without a
+division where the kernel allows it (``Kernel.fw``), and 1/(r^2 + eta^2) once for all terms;
+per particle p/rho^2 (``pr``, with the pressure) and tau/rho^2 (with the SPS stress) are stored,
+so the pair terms need no division by rho_j^2. Particles are processed in chunks of ``CHUNK``;
+each chunk allocates one neighbour buffer (in compiled code, a few hundred small buffers per
+pass). The integrator's per-particle updates (fused with the equation of state) are in
 ``slamsph.backends.cpu_update``.
 """
 
@@ -20,13 +30,24 @@ from __future__ import annotations
 import math
 from functools import lru_cache
 
+import numpy as np
 from numba import njit, prange
 
-from ..neighbors import row_range
+from ..neighbors import chunk_capacity, neighbours_within, row_range
 from ..physics.continuity import continuity_term
 from ..physics.momentum import pressure_term
 from ..physics.turbulence import sps_stress
 from ..state import BODY, FLUID
+from .simd import as_bits, from_bits
+
+#: particles per parallel work item; each item allocates one neighbour buffer (its particles'
+#: largest candidate count) that its particles reuse
+CHUNK = 64
+#: floating-point flags of the pair loops: reassociation lets LLVM vectorise the sums over a
+#: particle's neighbours (the order of the additions then differs from the scalar loop's, a
+#: round-off change); 'nnan' only lets it drop NaN checks it would add (the maximum is over
+#: integers, ``backends.simd``); NaNs still propagate through the arithmetic to the run's checks
+PAIR_FASTMATH = {"reassoc", "nsz", "contract", "arcp", "nnan"}
 
 
 @lru_cache(maxsize=None)
@@ -48,116 +69,125 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
     if gradient is None:
         from ..physics.turbulence import no_velocity_gradient as gradient
 
+    @njit(fastmath=PAIR_FASTMATH, error_model="numpy")
+    def boundary_sums(i, nbr, cnt, x, y, u, v, m, prm):
+        """Continuity and signal speed of a boundary particle over its neighbours nbr[:cnt]."""
+        h = prm.h
+        xi = x[i]
+        yi = y[i]
+        ui = u[i]
+        vi = v[i]
+        d = 0.0
+        mubits = 0  # max_j mu_ij as its bit pattern (see slamsph.backends.simd)
+        for t in range(cnt):
+            j = nbr[t]
+            dx = xi - x[j]
+            dy = yi - y[j]
+            r2 = dx * dx + dy * dy
+            fw = fw_fn(math.sqrt(r2), h)
+            du = ui - u[j]
+            dv = vi - v[j]
+            d += continuity_term(j, m, du, dv, fw * dx, fw * dy)
+            mubits = max(mubits, as_bits(abs(h * (du * dx + dv * dy) / (r2 + prm.eta2))))
+        return d, from_bits(mubits)
+
+    @njit(fastmath=PAIR_FASTMATH, error_model="numpy")
+    def fluid_sums(i, nbr, cnt, x, y, u, v, rho, pr, m, kind, txx, txy, tyy, prm):
+        """All pair sums of a fluid particle over its neighbours nbr[:cnt] (one loop with no
+        test per pair, which LLVM vectorises)."""
+        h = prm.h
+        eta2 = prm.eta2
+        xi = x[i]
+        yi = y[i]
+        ui = u[i]
+        vi = v[i]
+        d = 0.0
+        mubits = 0  # max_j mu_ij as its bit pattern (see slamsph.backends.simd)
+        axi = 0.0
+        ayi = 0.0
+        xsu = 0.0
+        xsv = 0.0
+        bx = 0.0
+        by = 0.0
+        g11 = 0.0
+        g12 = 0.0
+        g21 = 0.0
+        g22 = 0.0
+        for t in range(cnt):
+            j = nbr[t]
+            dx = xi - x[j]
+            dy = yi - y[j]
+            r2 = dx * dx + dy * dy
+            r = math.sqrt(r2)
+            fw = fw_fn(r, h)
+            gx = fw * dx
+            gy = fw * dy
+            du = ui - u[j]
+            dv = vi - v[j]
+            ir2e = 1.0 / (r2 + eta2)
+            d += continuity_term(j, m, du, dv, gx, gy)
+            d += diffusion(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm)
+            mubits = max(mubits, as_bits(abs(h * (du * dx + dv * dy) * ir2e)))
+            s = pressure_term(i, j, pr, m)
+            vx, vy = viscosity(i, j, rho, m, dx, dy, ir2e, du, dv, gx, gy, prm)
+            tx, ty = sps(i, j, txx, txy, tyy, m, gx, gy)
+            fx = vx + tx - s * gx
+            fy = vy + ty - s * gy
+            axi += fx
+            ayi += fy
+            on_body = kind[j] == BODY
+            bx += fx if on_body else 0.0
+            by += fy if on_body else 0.0
+            wx, wy = xsph(i, j, rho, m, kind, du, dv, w_fn(r, h))
+            xsu += wx
+            xsv += wy
+            a1, a2, a3, a4 = gradient(j, rho, m, du, dv, gx, gy)
+            g11 += a1
+            g12 += a2
+            g21 += a3
+            g22 += a4
+        return d, from_bits(mubits), axi, ayi, xsu, xsv, bx, by, g11, g12, g21, g22
+
     @njit(parallel=True, cache=False)
     def rates(x, y, u, v, rho, pr, m, kind, txx, txy, tyy,
               cell_of, cell_start, order, ncx, prm,
               drho, ax, ay, xu, xv, vsig, fbx, fby, nxx, nxy, nyy):
         n = x.shape[0]
-        h = prm.h
-        eta2 = prm.eta2
-        support2 = (support * h) ** 2
-        tiny = 1e-12 * h * h
-        for i in prange(n):
-            xi = x[i]
-            yi = y[i]
-            ui = u[i]
-            vi = v[i]
-            c = cell_of[i]
-            d = 0.0
-            mumax = 0.0
-            if kind[i] != FLUID:
-                for dyc in range(-1, 2):
-                    start, stop = row_range(cell_start, c, dyc, ncx)
-                    for k in range(start, stop):
-                        j = order[k]
-                        dx = xi - x[j]
-                        dy = yi - y[j]
-                        r2 = dx * dx + dy * dy
-                        if r2 >= support2 or r2 < tiny:
-                            continue
-                        fw = fw_fn(math.sqrt(r2), h)
-                        du = ui - u[j]
-                        dv = vi - v[j]
-                        d += continuity_term(j, m, du, dv, fw * dx, fw * dy)
-                        mu = abs(h * (du * dx + dv * dy) / (r2 + eta2))
-                        if mu > mumax:
-                            mumax = mu
-                drho[i] = d
-                vsig[i] = mumax
-                fbx[i] = 0.0
-                fby[i] = 0.0
-                ax[i] = 0.0
-                ay[i] = 0.0
-                xu[i] = 0.0
-                xv[i] = 0.0
+        support2 = (support * prm.h) ** 2
+        tiny = 1e-12 * prm.h * prm.h
+        for chunk in prange((n + CHUNK - 1) // CHUNK):
+            lo = chunk * CHUNK
+            hi = min(lo + CHUNK, n)
+            nbr = np.empty(chunk_capacity(lo, hi, cell_of, cell_start, ncx), np.uint32)
+            for i in range(lo, hi):
+                cnt = neighbours_within(x[i], y[i], cell_of[i], x, y, cell_start, order, ncx,
+                                        support2, tiny, nbr)
+                if kind[i] != FLUID:
+                    drho[i], vsig[i] = boundary_sums(i, nbr, cnt, x, y, u, v, m, prm)
+                    fbx[i] = 0.0
+                    fby[i] = 0.0
+                    ax[i] = 0.0
+                    ay[i] = 0.0
+                    xu[i] = 0.0
+                    xv[i] = 0.0
+                    if lagged:
+                        nxx[i] = 0.0
+                        nxy[i] = 0.0
+                        nyy[i] = 0.0
+                    continue
+                (drho[i], vsig[i], axi, ayi, xsu, xsv, fbx[i], fby[i],
+                 g11, g12, g21, g22) = fluid_sums(i, nbr, cnt, x, y, u, v, rho, pr, m, kind,
+                                                  txx, txy, tyy, prm)
+                ax[i] = axi + prm.gx
+                ay[i] = ayi + prm.gy
+                xu[i] = prm.eps_xsph * xsu
+                xv[i] = prm.eps_xsph * xsv
                 if lagged:
-                    nxx[i] = 0.0
-                    nxy[i] = 0.0
-                    nyy[i] = 0.0
-                continue
-            axi = 0.0
-            ayi = 0.0
-            xsu = 0.0
-            xsv = 0.0
-            bx = 0.0
-            by = 0.0
-            g11 = 0.0
-            g12 = 0.0
-            g21 = 0.0
-            g22 = 0.0
-            for dyc in range(-1, 2):
-                start, stop = row_range(cell_start, c, dyc, ncx)
-                for k in range(start, stop):
-                    j = order[k]
-                    dx = xi - x[j]
-                    dy = yi - y[j]
-                    r2 = dx * dx + dy * dy
-                    if r2 >= support2 or r2 < tiny:
-                        continue
-                    r = math.sqrt(r2)
-                    fw = fw_fn(r, h)
-                    gx = fw * dx
-                    gy = fw * dy
-                    du = ui - u[j]
-                    dv = vi - v[j]
-                    ir2e = 1.0 / (r2 + eta2)
-                    d += continuity_term(j, m, du, dv, gx, gy)
-                    d += diffusion(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm)
-                    mu = abs(h * (du * dx + dv * dy) * ir2e)
-                    if mu > mumax:
-                        mumax = mu
-                    s = pressure_term(i, j, pr, m)
-                    vx, vy = viscosity(i, j, rho, m, dx, dy, ir2e, du, dv, gx, gy, prm)
-                    tx, ty = sps(i, j, txx, txy, tyy, m, gx, gy)
-                    fx = vx + tx - s * gx
-                    fy = vy + ty - s * gy
-                    axi += fx
-                    ayi += fy
-                    if kind[j] == BODY:
-                        bx += fx
-                        by += fy
-                    wx, wy = xsph(i, j, rho, m, kind, du, dv, w_fn(r, h))
-                    xsu += wx
-                    xsv += wy
-                    a1, a2, a3, a4 = gradient(j, rho, m, du, dv, gx, gy)
-                    g11 += a1
-                    g12 += a2
-                    g21 += a3
-                    g22 += a4
-            drho[i] = d
-            vsig[i] = mumax
-            fbx[i] = bx
-            fby[i] = by
-            ax[i] = axi + prm.gx
-            ay[i] = ayi + prm.gy
-            xu[i] = prm.eps_xsph * xsu
-            xv[i] = prm.eps_xsph * xsv
-            if lagged:
-                sa, sb, sc = sps_stress(g11, g12, g21, g22, prm.cs, prm.ci, prm.dl)
-                irho = 1.0 / rho[i]
-                nxx[i] = sa * irho
-                nxy[i] = sb * irho
-                nyy[i] = sc * irho
+                    sa, sb, sc = sps_stress(g11, g12, g21, g22, prm.cs, prm.ci, prm.dl)
+                    irho = 1.0 / rho[i]
+                    nxx[i] = sa * irho
+                    nxy[i] = sb * irho
+                    nyy[i] = sc * irho
 
     return rates
 
@@ -168,48 +198,53 @@ def make_sps_loop(fw_fn, support):
     tau/rho^2 (``slamsph.physics.turbulence``). Boundary particles get tau = 0."""
     from ..physics.turbulence import velocity_gradient_term
 
+    @njit(fastmath=PAIR_FASTMATH, error_model="numpy")
+    def gradient_sums(i, nbr, cnt, x, y, u, v, rho, m, prm):
+        """Velocity gradient of particle i over its neighbours nbr[:cnt] (vectorised loop)."""
+        h = prm.h
+        xi = x[i]
+        yi = y[i]
+        ui = u[i]
+        vi = v[i]
+        dudx = 0.0
+        dudy = 0.0
+        dvdx = 0.0
+        dvdy = 0.0
+        for t in range(cnt):
+            j = nbr[t]
+            dx = xi - x[j]
+            dy = yi - y[j]
+            fw = fw_fn(math.sqrt(dx * dx + dy * dy), h)
+            a1, a2, a3, a4 = velocity_gradient_term(j, rho, m, ui - u[j], vi - v[j], fw * dx, fw * dy)
+            dudx += a1
+            dudy += a2
+            dvdx += a3
+            dvdy += a4
+        return dudx, dudy, dvdx, dvdy
+
     @njit(parallel=True, cache=False)
     def sps_pass(x, y, u, v, rho, m, kind, cell_of, cell_start, order, ncx, prm, txx, txy, tyy):
         n = x.shape[0]
-        h = prm.h
-        support2 = (support * h) ** 2
-        tiny = 1e-12 * h * h
-        for i in prange(n):
-            if kind[i] != FLUID:
-                txx[i] = 0.0
-                txy[i] = 0.0
-                tyy[i] = 0.0
-                continue
-            xi = x[i]
-            yi = y[i]
-            ui = u[i]
-            vi = v[i]
-            c = cell_of[i]
-            dudx = 0.0
-            dudy = 0.0
-            dvdx = 0.0
-            dvdy = 0.0
-            for dyc in range(-1, 2):
-                start, stop = row_range(cell_start, c, dyc, ncx)
-                for k in range(start, stop):
-                    j = order[k]
-                    dx = xi - x[j]
-                    dy = yi - y[j]
-                    r2 = dx * dx + dy * dy
-                    if r2 >= support2 or r2 < tiny:
-                        continue
-                    fw = fw_fn(math.sqrt(r2), h)
-                    a1, a2, a3, a4 = velocity_gradient_term(j, rho, m, ui - u[j], vi - v[j],
-                                                            fw * dx, fw * dy)
-                    dudx += a1
-                    dudy += a2
-                    dvdx += a3
-                    dvdy += a4
-            a, b, cc = sps_stress(dudx, dudy, dvdx, dvdy, prm.cs, prm.ci, prm.dl)
-            irho = 1.0 / rho[i]
-            txx[i] = a * irho
-            txy[i] = b * irho
-            tyy[i] = cc * irho
+        support2 = (support * prm.h) ** 2
+        tiny = 1e-12 * prm.h * prm.h
+        for chunk in prange((n + CHUNK - 1) // CHUNK):
+            lo = chunk * CHUNK
+            hi = min(lo + CHUNK, n)
+            nbr = np.empty(chunk_capacity(lo, hi, cell_of, cell_start, ncx), np.uint32)
+            for i in range(lo, hi):
+                if kind[i] != FLUID:
+                    txx[i] = 0.0
+                    txy[i] = 0.0
+                    tyy[i] = 0.0
+                    continue
+                cnt = neighbours_within(x[i], y[i], cell_of[i], x, y, cell_start, order, ncx,
+                                        support2, tiny, nbr)
+                dudx, dudy, dvdx, dvdy = gradient_sums(i, nbr, cnt, x, y, u, v, rho, m, prm)
+                a, b, cc = sps_stress(dudx, dudy, dvdx, dvdy, prm.cs, prm.ci, prm.dl)
+                irho = 1.0 / rho[i]
+                txx[i] = a * irho
+                txy[i] = b * irho
+                tyy[i] = cc * irho
 
     return sps_pass
 

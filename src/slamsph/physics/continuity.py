@@ -20,10 +20,14 @@ pressure that grows with depth)::
     rho_ij^H = rho0 ((1 + rho0 g (y_j - y_i) / B)^(1/gamma) - 1)
 
 the density difference of the Tait equation's hydrostatic column between the heights of i and
-j (B = c0^2 rho0 / gamma; with g = -gy here). Within a kernel support the argument's excess
-x = rho0 g (y_j - y_i) / B is ~1e-3 at Mach 0.1 (x = gamma g dy / c0^2), so (1 + x)^(1/gamma) - 1
-is summed as its Taylor series to x^3 there (relative error < 0.2 |x|^3, 2e-10 at |x| = 1e-3;
-a power per pair cost ~15% of the force pass) and by the power beyond.
+j (B = c0^2 rho0 / gamma; with g = -gy here). Within a kernel support the argument
+x = rho0 g (y_j - y_i) / B = gamma g dy / c0^2 is bounded by x_max = gamma g support h / c0^2
+(~1e-3 at Mach 0.1). Where x_max <= SERIES_LIMIT = 0.05 the scheme uses
+``fourtakas_diffusion``: (1 + x)^(1/gamma) - 1 as its binomial series to x^8 (relative error
+< 5e-12 for |x| <= 0.05 and 1/gamma in (0, 1]), a polynomial, so the pair loop stays
+vectorisable (a power per pair costs 15-20% of the scalar force pass, and far more in the
+vectorised one, where LLVM evaluates it for every lane); beyond it ``fourtakas_diffusion_exact``,
+with the power.
 """
 
 from __future__ import annotations
@@ -56,13 +60,28 @@ def molteni_diffusion(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm):
     )
 
 
+#: the largest |x| (see the module docstring) for which the series form of the term is used
+SERIES_LIMIT = 0.05
+
+
 @njit(inline="always", cache=True)
-def _hydrostatic_ratio_minus_one(x, a):
-    """(1 + x)^a - 1 (0 where 1 + x <= 0): the Taylor series a x (1 + (a-1)/2 x (1 + (a-2)/3 x))
-    for |x| < 1e-3 (relative error a(a-1)(a-2)(a-3)/24 x^4 / (a x) < 0.2 |x|^3 for a in (0, 1]),
-    else the power."""
-    if abs(x) < 1e-3:
-        return a * x * (1.0 + 0.5 * (a - 1.0) * x * (1.0 + (a - 2.0) / 3.0 * x))
+def hydrostatic_ratio_series(x, a):
+    """(1 + x)^a - 1 by its binomial series to x^8, in Horner form:
+    a x (1 + (a-1)/2 x (1 + (a-2)/3 x (... (1 + (a-7)/8 x)))). For |x| <= 0.05 and a in (0, 1]
+    the first omitted term, |C(a, 9) x^9| <= a |x|^9 / 9, bounds the relative error by 5e-12."""
+    acc = 1.0
+    for k in range(8, 1, -1):
+        acc = 1.0 + (a - (k - 1)) / k * x * acc
+    return a * x * acc
+
+
+@njit(inline="always", cache=True)
+def hydrostatic_ratio_exact(x, a):
+    """(1 + x)^a - 1 for any x: the series within |x| <= SERIES_LIMIT (the power would lose
+    digits to the cancellation of 1 + x there), the power beyond, 0 where 1 + x <= 0 (no column
+    below a vacuum)."""
+    if abs(x) <= SERIES_LIMIT:
+        return hydrostatic_ratio_series(x, a)
     if x <= -1.0:
         return 0.0
     return (1.0 + x) ** a - 1.0
@@ -71,10 +90,22 @@ def _hydrostatic_ratio_minus_one(x, a):
 @njit(inline="always", cache=True)
 def fourtakas_diffusion(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm):
     """Density diffusion without its hydrostatic part (Fourtakas et al. 2019, Eq. 10-11), fluid
-    pairs only; dy = y_i - y_j, so rho0 g (y_j - y_i) = rho0 gy dy with gy = -g."""
+    pairs only; dy = y_i - y_j, so rho0 g (y_j - y_i) = rho0 gy dy with gy = -g. The hydrostatic
+    density ratio by its series: valid where x_max <= SERIES_LIMIT (the scheme checks)."""
+    rho_h = prm.rho0 * hydrostatic_ratio_series(prm.rho0 * prm.gy * dy * prm.inv_b, prm.inv_gamma)
+    fluid = kind[j] == FLUID
+    return (
+        2.0 * prm.delta * prm.h * prm.c0 * (m[j] / rho[j]) * (rho[i] - rho[j] - rho_h)
+        * (dx * gx + dy * gy) * ir2e
+    ) if fluid else 0.0
+
+
+@njit(inline="always", cache=True)
+def fourtakas_diffusion_exact(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm):
+    """``fourtakas_diffusion`` with the hydrostatic density ratio by the power, for any x."""
     if kind[j] != FLUID:
         return 0.0
-    rho_h = prm.rho0 * _hydrostatic_ratio_minus_one(prm.rho0 * prm.gy * dy * prm.inv_b, prm.inv_gamma)
+    rho_h = prm.rho0 * hydrostatic_ratio_exact(prm.rho0 * prm.gy * dy * prm.inv_b, prm.inv_gamma)
     return (
         2.0 * prm.delta * prm.h * prm.c0 * (m[j] / rho[j]) * (rho[i] - rho[j] - rho_h)
         * (dx * gx + dy * gy) * ir2e
