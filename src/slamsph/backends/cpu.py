@@ -45,8 +45,9 @@ from .simd import as_bits, from_bits
 CHUNK = 64
 #: floating-point flags of the pair loops: reassociation lets LLVM vectorise the sums over a
 #: particle's neighbours (the order of the additions then differs from the scalar loop's, a
-#: round-off change); 'nnan' only lets it drop NaN checks it would add (the maximum is over
-#: integers, ``backends.simd``); NaNs still propagate through the arithmetic to the run's checks
+#: round-off change); without 'nnan' LLVM does not vectorise the loop (its selects, e.g. the
+#: body-force share, then keep NaN semantics); the loops test no value for NaN, so a NaN still
+#: propagates through the arithmetic to the run's checks (``Simulation.check``)
 PAIR_FASTMATH = {"reassoc", "nsz", "contract", "arcp", "nnan"}
 
 
