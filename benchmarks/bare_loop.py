@@ -4,10 +4,12 @@ gather form over the cell list (numba prange). This is the rough upper bound of 
 pass per step that the issue quotes (8 M particle-evaluations/s on 2 threads); the ratio of
 slamsph's own passes to it is measured here, on the same machine and at the same time.
 
-Two traversals are timed:
-  cells-2h  cells of side 2h, 3 rows x 3 cells (3 contiguous ranges), as slamsph does
+Three traversals are timed:
+  cells-2h  cells of side 2h, 3 rows x 3 cells (3 contiguous ranges), a test per candidate
   cells-h   cells of side h, 5 rows x 5 cells (5 contiguous ranges): fewer candidates
             (25 h^2 instead of 36 h^2 of area) but more, shorter ranges
+  compact   cells of side 2h; each particle's neighbours first compacted by a branch-free scan,
+            then summed in a loop LLVM vectorises (what slamsph's passes do since session 5)
 
     python benchmarks/bare_loop.py [--n 90000] [--threads 1 2] [--repeat 20] [--json]
 
@@ -76,6 +78,52 @@ def make_pass(reach):
     return bare
 
 
+def make_compact_pass():
+    """The same two terms, as slamsph's passes run them: compacted neighbours, vectorised sums."""
+    from slamsph.neighbors import chunk_capacity, neighbours_within
+
+    chunk = 64
+
+    @njit(fastmath={"reassoc", "nsz", "contract", "arcp", "nnan"}, error_model="numpy")
+    def sums(i, nbr, cnt, x, y, u, v, rho, p, m, h):
+        xi = x[i]
+        yi = y[i]
+        ui = u[i]
+        vi = v[i]
+        pri = p[i] / (rho[i] * rho[i])
+        d = 0.0
+        axi = 0.0
+        ayi = 0.0
+        for t in range(cnt):
+            j = nbr[t]
+            dx = xi - x[j]
+            dy = yi - y[j]
+            r = math.sqrt(dx * dx + dy * dy)
+            fw = cubic_dwdr(r, h) / r
+            gx = fw * dx
+            gy = fw * dy
+            d += m[j] * ((ui - u[j]) * gx + (vi - v[j]) * gy)
+            s = m[j] * (pri + p[j] / (rho[j] * rho[j]))
+            axi -= s * gx
+            ayi -= s * gy
+        return d, axi, ayi
+
+    @njit(parallel=True)
+    def bare(x, y, u, v, rho, p, m, cell_of, cell_start, order, ncx, h, drho, ax, ay):
+        n = x.shape[0]
+        support2 = (2.0 * h) ** 2
+        for c in prange((n + chunk - 1) // chunk):
+            lo = c * chunk
+            hi = min(lo + chunk, n)
+            nbr = np.empty(chunk_capacity(lo, hi, cell_of, cell_start, ncx), np.uint32)
+            for i in range(lo, hi):
+                cnt = neighbours_within(x[i], y[i], cell_of[i], x, y, cell_start, order, ncx,
+                                        support2, 1e-12 * h * h, nbr)
+                drho[i], ax[i], ay[i] = sums(i, nbr, cnt, x, y, u, v, rho, p, m, h)
+
+    return bare
+
+
 def setup(n_target: int, dx: float = 0.0028, seed: int = 0):
     side = int(round(math.sqrt(n_target)))
     g = (np.arange(side) + 0.5) * dx
@@ -92,11 +140,14 @@ def setup(n_target: int, dx: float = 0.0028, seed: int = 0):
     return x, y, u, v, rho, p, m, 1.3 * dx
 
 
-def run(n_target=90_000, threads=(1, 2), repeat=20, reaches=(1, 2)):
+def run(n_target=90_000, threads=(1, 2), repeat=20, reaches=(1, 2, "compact")):
     x, y, u, v, rho, p, m, h = setup(n_target)
     n = x.size
     out = []
     for reach in reaches:
+        compact = reach == "compact"
+        if compact:
+            reach = 1
         cell = 2.0 * h / reach
         x0, y0 = x.min() - 2 * cell, y.min() - 2 * cell
         ncx = int(math.ceil((x.max() - x0) / cell)) + 3
@@ -110,7 +161,7 @@ def run(n_target=90_000, threads=(1, 2), repeat=20, reaches=(1, 2)):
         xs, ys, us, vs, rs, ps, ms = (a[order].copy() for a in (x, y, u, v, rho, p, m))
         bin_particles(xs, ys, x0, y0, 1.0 / cell, ncx, ncy, cell_of, cell_start, order, counts)
         drho, ax, ay = np.zeros(n), np.zeros(n), np.zeros(n)
-        bare = make_pass(reach)
+        bare = make_compact_pass() if compact else make_pass(reach)
         args = (xs, ys, us, vs, rs, ps, ms, cell_of, cell_start, order, ncx, h, drho, ax, ay)
         for t in threads:
             numba.set_num_threads(t)
@@ -121,7 +172,7 @@ def run(n_target=90_000, threads=(1, 2), repeat=20, reaches=(1, 2)):
             wall = (time.perf_counter() - w0) / repeat
             cpu = (time.process_time() - c0) / repeat
             out.append({
-                "traversal": "cells-2h" if reach == 1 else f"cells-{2 / reach:g}h",
+                "traversal": "compact" if compact else ("cells-2h" if reach == 1 else f"cells-{2 / reach:g}h"),
                 "threads": t, "particles": n, "wall_s_per_pass": wall, "cpu_s_per_pass": cpu,
                 "particle_evaluations_per_second": n / wall,
                 "per_thread_cpu_evaluations_per_second": n / (cpu / t) / t if cpu > 0 else None,
