@@ -20,6 +20,7 @@ from .progress import Progress
 from .schedules import StepInterval, TimeInterval
 from .simulation import InstabilityError, Simulation
 from .state import BODY, FLUID, WALL
+from .version import code_version
 
 
 class RunFolderExists(FileExistsError):
@@ -154,10 +155,13 @@ def run_case(case, out: str | Path, *, force: bool = False, quiet: bool = False,
     # wall time of the sessions before this one (a resumed run), as far as checkpoints recorded it
     wall_before = float(ckpt.meta.get("wall_time_total_s") or 0.0) if ckpt else 0.0
     wall_known = ckpt is None or ckpt.meta.get("wall_time_total_s") is not None
+    # the code of every session of the run (None for sessions before this was recorded)
+    code_sessions = (list(ckpt.meta.get("code_sessions") or [None]) if ckpt else []) + [code_version()]
 
     def write_checkpoint(name=ckpt_io.CHECKPOINT, status="running"):
         meta = {"config": config_text, "status": status, "slamsph_version": __version__,
                 "wall_time_total_s": wall_before + time.perf_counter() - t_start,
+                "code_sessions": code_sessions,
                 "probe_next_time": sched.next_time,
                 "csv_rows": {n: r.log.rows for n, r in recorders.items()},
                 "hooks": [h.checkpoint_state() if hasattr(h, "checkpoint_state") else None
@@ -228,6 +232,7 @@ def run_case(case, out: str | Path, *, force: bool = False, quiet: bool = False,
         "status": status,
         "error": error,
         "slamsph_version": __version__,
+        "code_sessions": code_sessions,
         "particles": n,
         "fluid_particles": int((kinds == FLUID).sum()),
         "wall_particles": int((kinds == WALL).sum()),

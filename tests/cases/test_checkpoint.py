@@ -50,6 +50,10 @@ def test_resume_is_bitwise_identical(tmp_path):
     assert 0 < first <= half.summary["wall_time_s"]
     s = resumed.summary
     assert s["wall_time_total_s"] == pytest.approx(first + s["wall_time_s"], rel=1e-9)
+    # and the code of both sessions is recorded, in order (here the same checkout twice)
+    assert len(ck.meta["code_sessions"]) == 1 and len(s["code_sessions"]) == 2
+    assert s["code_sessions"][0] == ck.meta["code_sessions"][0] == s["code_sessions"][1]
+    assert s["code_sessions"][1]["slamsph"] == s["slamsph_version"]
 
 
 def _csv_is_complete(path, ncols):

@@ -52,3 +52,16 @@ def test_unknown_field_gets_a_suggestion():
 def test_unknown_case_name():
     with pytest.raises(ConfigError, match="did you mean 'dam-break'"):
         make_case("dam-brake")
+
+
+def test_the_report_names_each_sessions_code():
+    """The runs table of the validation report lists the commits a run's sessions ran, without
+    repeats, and says so when a session predates the record (``validation.report``)."""
+    from slamsph.validation.report import _run_code_text
+
+    a = {"slamsph": "0.1.0", "git_commit": "a" * 40, "git_dirty": False}
+    b = {"slamsph": "0.1.0", "git_commit": "b" * 40, "git_dirty": True}
+    assert _run_code_text({"code_sessions": [a, a, b]}) == "aaaaaaa + bbbbbbb-dirty"
+    assert _run_code_text({"code_sessions": [None, a]}) == "not recorded + aaaaaaa"
+    assert _run_code_text({}) == "not recorded"
+    assert _run_code_text({"code_sessions": [{"slamsph": "0.1.0", "git_commit": None}]}) == "slamsph 0.1.0"

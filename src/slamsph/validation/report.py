@@ -7,13 +7,13 @@ import datetime as _dt
 import math
 import os
 import platform
-import subprocess
 import traceback
 from pathlib import Path
 
 
 from .. import __version__
 from ..io.files import atomic_write_json, atomic_write_text
+from ..version import code_version, short
 from . import metrics as M
 from .plan import MODES, WEDGE_AVG_HALF, WEDGE_AVG_SPACING, WEDGE_FRACTIONS, _dx_tag
 from .document import Doc, _cell, _pct  # noqa: F401
@@ -58,21 +58,19 @@ SOURCES = {
 }
 
 
+def _run_code_text(s: dict) -> str:
+    """The commits a run's sessions ran, in order and without repeats ('not recorded' for
+    sessions before runs recorded it)."""
+    out = []
+    for info in s.get("code_sessions") or [None]:
+        t = short(info)
+        if not out or out[-1] != t:
+            out.append(t)
+    return " + ".join(out)
+
+
 # -- a small document model rendered to markdown and HTML ------------------------------------------
 # -- version -------------------------------------------------------------------------------------
-def code_version() -> dict:
-    here = Path(__file__).resolve().parent
-    info = {"slamsph": __version__, "git_commit": None, "git_dirty": None, "git_branch": None}
-    try:
-        def git(*a):
-            return subprocess.run(["git", *a], cwd=here, capture_output=True, text=True, timeout=10,
-                                  check=True).stdout.strip()
-        info["git_commit"] = git("rev-parse", "HEAD")
-        info["git_branch"] = git("rev-parse", "--abbrev-ref", "HEAD")
-        info["git_dirty"] = bool(git("status", "--porcelain", "--untracked-files=no"))
-    except Exception:
-        pass
-    return info
 
 
 # -- metric collection -----------------------------------------------------------------------------
@@ -265,7 +263,8 @@ def build_doc(plan, records, flat, theories, figures, target_rows, meta) -> Doc:
     d.ul([
         f"command: slamsph validate{' --quick' if quick else ''} --out <DIR>",
         f"created (UTC): {meta['created_utc']}",
-        f"code: slamsph {v['slamsph']}, git {v['git_branch']} {v['git_commit']}"
+        f"code (when this report was written; each run's own commits are in the runs table): "
+        f"slamsph {v['slamsph']}, git {v['git_branch']} {v['git_commit']}"
         + (" (uncommitted changes in tracked files)" if v["git_dirty"] else ""),
         f"machine: {meta['machine']['cpus']} CPUs, {meta['machine']['platform']}, Python {meta['machine']['python']}, "
         f"NUMBA_NUM_THREADS = {meta['machine']['numba_threads']}",
@@ -469,9 +468,10 @@ def build_doc(plan, records, flat, theories, figures, target_rows, meta) -> Doc:
         c = plan.runs[key].case
         rows.append([key, r["label"], s.get("particles"), s.get("steps"), c.dx, c.t_end, s.get("c0"),
                      c.scheme.density_filter, c.scheme.diffusion, _run_wall_text(s), s.get("threads"),
-                     s.get("status", r.get("error", "missing")), "resumed" if r.get("resumed") else "run now"])
+                     s.get("status", r.get("error", "missing")), "resumed" if r.get("resumed") else "run now",
+                     _run_code_text(s)])
     d.table(["key", "run", "particles", "steps", "dx (m)", "t_end (s)", "c0 (m/s)", "density filter", "diffusion",
-             "wall (s)", "threads", "status", ""], rows)
+             "wall (s)", "threads", "status", "", "code (per session)"], rows)
     d.h(3, "Configuration of every run (config.toml)")
     for key, r in records.items():
         p = Path(r["run_dir"]) / "config.toml"
