@@ -64,21 +64,6 @@ for name, f in sps.items():
     f(p.x, p.y, p.u, p.v, p.rho, p.m, p.kind, c.cell_of, c.cell_start, c.order, sim.grid.ncx, sim.params, *o)
     so[name] = o
 for a_, b_ in zip(so["new"], so["old"]):
-    print("sps max rel diff", np.abs(a_ - b_).max() / np.abs(b_).max())
-for rep in range(3):
-    for name, f in sps.items():
-        o = so[name]
-        t0 = time.perf_counter(); c0_ = time.process_time()
-        for _ in range(10): f(p.x, p.y, p.u, p.v, p.rho, p.m, p.kind, c.cell_of, c.cell_start, c.order, sim.grid.ncx, sim.params, *o)
-        dt = (time.perf_counter() - t0) / 10; dc = (time.process_time() - c0_) / 10
-        print(f"{rep} sps {name}: {dt*1e3:.1f} ms wall  {dc*1e3:.1f} ms cpu per pass")
-sps = {"old": old.make_sps_loop(kernel.fw, kernel.support), "new": new.make_sps_loop(kernel.fw, kernel.support)}
-so = {}
-for name, f in sps.items():
-    o = [np.zeros(n) for _ in range(3)]
-    f(p.x, p.y, p.u, p.v, p.rho, p.m, p.kind, c.cell_of, c.cell_start, c.order, sim.grid.ncx, sim.params, *o)
-    so[name] = o
-for a_, b_ in zip(so["new"], so["old"]):
     print(f"sps stress: max |new-old| / max|old| = {np.abs(a_ - b_).max() / (np.abs(b_).max() or 1.0):.2e}")
 for rep in range(3):
     for name, f in sps.items():
