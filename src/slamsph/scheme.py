@@ -100,7 +100,6 @@ class Scheme:
         return out
 
 
-@lru_cache(maxsize=None)
 def hydrostatic_x_max(config: SchemeConfig, *, dx: float, c0: float) -> float:
     """The largest |x| = gamma g |y_i - y_j| / c0^2 of the Fourtakas term within a kernel
     support (``slamsph.physics.continuity``)."""
@@ -111,13 +110,13 @@ def hydrostatic_x_max(config: SchemeConfig, *, dx: float, c0: float) -> float:
 def diffusion_term(config: SchemeConfig, *, dx: float | None = None, c0: float | None = None):
     """The njit density-diffusion term: Fourtakas's in its series form where the run's
     x_max <= continuity.SERIES_LIMIT (known only with dx and c0), else with the power."""
-    if config.diffusion != "fourtakas":
-        return DIFFUSION_TERMS[config.diffusion]
-    if dx is not None and c0 is not None and hydrostatic_x_max(config, dx=dx, c0=c0) <= continuity.SERIES_LIMIT:
+    if (config.diffusion == "fourtakas" and dx is not None and c0 is not None
+            and hydrostatic_x_max(config, dx=dx, c0=c0) <= continuity.SERIES_LIMIT):
         return continuity.fourtakas_diffusion
-    return continuity.fourtakas_diffusion_exact
+    return DIFFUSION_TERMS[config.diffusion]
 
 
+@lru_cache(maxsize=None)
 def build_scheme(config: SchemeConfig, *, dx: float | None = None, c0: float | None = None) -> Scheme:
     """The compiled loops of ``config``; with the run's dx and c0 a term may take a cheaper exact
     form (see ``diffusion_term``)."""
