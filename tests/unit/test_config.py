@@ -57,7 +57,7 @@ def test_unknown_case_name():
 def test_the_report_names_each_sessions_code():
     """The runs table of the validation report lists the commits a run's sessions ran, without
     repeats, and says so when a session predates the record (``validation.report``)."""
-    from slamsph.validation.report import _run_code_text
+    from slamsph.validation.records import _run_code_text
 
     a = {"slamsph": "0.1.0", "git_commit": "a" * 40, "git_dirty": False}
     b = {"slamsph": "0.1.0", "git_commit": "b" * 40, "git_dirty": True}

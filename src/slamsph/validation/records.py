@@ -5,6 +5,8 @@ from __future__ import annotations
 import traceback
 from pathlib import Path
 
+from ..version import short
+
 
 def _case(plan, key):
     return plan.runs[key].case
@@ -65,3 +67,14 @@ def _run_wall_text(s: dict):
         w = s.get("wall_time_s")
         return f"{w:.0f} (last session only)" if w is not None else None
     return _run_wall(s)
+
+
+def _run_code_text(s: dict) -> str:
+    """The commits a run's sessions ran, in order and without repeats ('not recorded' for
+    sessions before runs recorded it)."""
+    out = []
+    for info in s.get("code_sessions") or [None]:
+        t = short(info)
+        if not out or out[-1] != t:
+            out.append(t)
+    return " + ".join(out)

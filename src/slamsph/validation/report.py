@@ -13,11 +13,11 @@ from pathlib import Path
 
 from .. import __version__
 from ..io.files import atomic_write_json, atomic_write_text
-from ..version import code_version, short
+from ..version import code_version
 from . import metrics as M
 from .plan import MODES, WEDGE_AVG_HALF, WEDGE_AVG_SPACING, WEDGE_FRACTIONS, _dx_tag
 from .document import Doc, _cell, _pct  # noqa: F401
-from .records import _case, _ok, _run_metrics, _run_wall, _run_wall_text  # noqa: F401  (findings and figures import them from here)
+from .records import _case, _ok, _run_code_text, _run_metrics, _run_wall, _run_wall_text  # noqa: F401  (findings and figures import them from here)
 from .findings import _findings, _tau_of  # noqa: F401
 from .figures import (_fig_cylinder, _fig_front, _fig_marin, _fig_resolution, _fig_sensitivity, _fig_wedge_force,  # noqa: F401
                       _fig_wedge_probes, _fig_wedge_profiles, plan_mm_ratio)
@@ -56,17 +56,6 @@ SOURCES = {
                     "slamsph/data/reference/dam_break)",
     "koshizuka_oka": "Koshizuka & Oka (1996), Nucl. Sci. Eng. 123:421, experiment and MPS front (digitized)",
 }
-
-
-def _run_code_text(s: dict) -> str:
-    """The commits a run's sessions ran, in order and without repeats ('not recorded' for
-    sessions before runs recorded it)."""
-    out = []
-    for info in s.get("code_sessions") or [None]:
-        t = short(info)
-        if not out or out[-1] != t:
-            out.append(t)
-    return " + ".join(out)
 
 
 # -- a small document model rendered to markdown and HTML ------------------------------------------
