@@ -51,6 +51,15 @@ CHUNK = 64
 PAIR_FASTMATH = {"reassoc", "nsz", "contract", "arcp", "nnan"}
 
 
+@njit(inline="always", cache=True)
+def chunk_work(chunk, n, cell_of, cell_start, ncx):
+    """Particles lo..hi-1 of work item ``chunk`` and the neighbour buffer they share (sized for
+    the largest candidate count among them)."""
+    lo = chunk * CHUNK
+    hi = min(lo + CHUNK, n)
+    return lo, hi, np.empty(chunk_capacity(lo, hi, cell_of, cell_start, ncx), np.uint32)
+
+
 @lru_cache(maxsize=None)
 def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradient):
     """One fused neighbour pass: density rate, acceleration, XSPH velocity and signal speed.
@@ -157,9 +166,7 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
         support2 = (support * prm.h) ** 2
         tiny = 1e-12 * prm.h * prm.h
         for chunk in prange((n + CHUNK - 1) // CHUNK):
-            lo = chunk * CHUNK
-            hi = min(lo + CHUNK, n)
-            nbr = np.empty(chunk_capacity(lo, hi, cell_of, cell_start, ncx), np.uint32)
+            lo, hi, nbr = chunk_work(chunk, n, cell_of, cell_start, ncx)
             for i in range(lo, hi):
                 cnt = neighbours_within(x[i], y[i], cell_of[i], x, y, cell_start, order, ncx,
                                         support2, tiny, nbr)
@@ -229,9 +236,7 @@ def make_sps_loop(fw_fn, support):
         support2 = (support * prm.h) ** 2
         tiny = 1e-12 * prm.h * prm.h
         for chunk in prange((n + CHUNK - 1) // CHUNK):
-            lo = chunk * CHUNK
-            hi = min(lo + CHUNK, n)
-            nbr = np.empty(chunk_capacity(lo, hi, cell_of, cell_start, ncx), np.uint32)
+            lo, hi, nbr = chunk_work(chunk, n, cell_of, cell_start, ncx)
             for i in range(lo, hi):
                 if kind[i] != FLUID:
                     txx[i] = 0.0

@@ -15,23 +15,22 @@ from numba.core import types
 from numba.extending import intrinsic
 
 
+def _bitcast_to(target):
+    """Code generator of an LLVM bitcast of the one argument to ``target`` (same width)."""
+
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], context.get_value_type(target))
+
+    return codegen
+
+
 @intrinsic
 def as_bits(typingctx, value):
     """The bit pattern of a float64 as int64 (an LLVM bitcast, no conversion)."""
-    sig = types.int64(types.float64)
-
-    def codegen(context, builder, signature, args):
-        return builder.bitcast(args[0], context.get_value_type(types.int64))
-
-    return sig, codegen
+    return types.int64(types.float64), _bitcast_to(types.int64)
 
 
 @intrinsic
 def from_bits(typingctx, bits):
     """The float64 whose bit pattern is the int64 ``bits`` (inverse of ``as_bits``)."""
-    sig = types.float64(types.int64)
-
-    def codegen(context, builder, signature, args):
-        return builder.bitcast(args[0], context.get_value_type(types.float64))
-
-    return sig, codegen
+    return types.float64(types.int64), _bitcast_to(types.float64)
