@@ -79,7 +79,12 @@ class SchemeConfig:
                     or 'fourtakas' (the same without its hydrostatic part, Fourtakas et al. 2019)
     delta           delta-SPH coefficient (dimensionless), >= 0
     cfl             Courant number of the variable time step (Monaghan & Kos 1999), in (0, 1]
-    resort_every    steps between reorderings of the particle arrays by cell (integer >= 1)
+    resort_every    steps between reorderings of the particle arrays by cell (integer >= 1); on
+                    the CPU the arrays are also reordered at every rebuild of the neighbour list
+    neighbour_skin  skin of the stored neighbour (Verlet) list as a fraction of h, in [0, 2]:
+                    the CPU passes reuse a list of the pairs within the support + skin until a
+                    particle has moved by half the skin (0: rebuilt at every evaluation). It
+                    changes no answer beyond round-off, only the speed (``slamsph.neighbors``)
     gravity         magnitude of g (m/s^2), acting in -y, >= 0
     shifting        'none' or 'fickian' (particle shifting, Lind et al. 2012, coefficient of
                     Skillen et al. 2013: delta r = -shift_coef h |u| dt grad C; not at the free surface)
@@ -116,6 +121,7 @@ class SchemeConfig:
     delta: float = 0.1
     cfl: float = 0.2
     resort_every: int = 10
+    neighbour_skin: float = 0.25
     gravity: float = 9.81
     integrator: str = "predictor-corrector"
     shifting: str = "none"
@@ -158,6 +164,7 @@ class SchemeConfig:
         _check_range("scheme.cfl", self.cfl, 0.0, 1.0, hi_open=False)
         _check_positive("scheme.delta", self.delta, allow_zero=True)
         _check_positive("scheme.gravity", self.gravity, allow_zero=True)
+        _check_range("scheme.neighbour_skin", self.neighbour_skin, 0.0, 2.0, lo_open=False, hi_open=False)
         for name in ("filter_every", "resort_every"):
             val = getattr(self, name)
             if not isinstance(val, int) or isinstance(val, bool) or val < 1:

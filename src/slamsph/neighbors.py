@@ -6,6 +6,11 @@ neighbours of a particle lie in its own cell and the 8 around it. Cell ids run r
 (id = cy * ncx + cx), so the three cells (cx-1..cx+1) of one row are consecutive ids and their
 particles a single contiguous range of the sorted order: a particle visits 3 ranges.
 Particles outside the grid are clamped into its border cells (the run's checks flag them).
+
+``VerletList``: the neighbours of every particle within the support plus a skin, found with the
+cells and stored (compressed rows), reused by every neighbour pass until some particle has moved
+by half the skin since it was built (Verlet 1967; Allen & Tildesley, Computer Simulation of
+Liquids, 1987, sec. 5.3; DualSPHysics and LAMMPS keep such lists for the same reason).
 """
 
 from __future__ import annotations
@@ -14,7 +19,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 
 @dataclass(frozen=True)
@@ -181,3 +186,128 @@ def neighbor_pairs(x: np.ndarray, y: np.ndarray, radius: float, grid: CellGrid) 
                 if j != i and (x[i] - x[j]) ** 2 + (y[i] - y[j]) ** 2 < radius * radius:
                     pairs.add((i, j))
     return pairs
+
+
+#: particles per parallel work item of the list's build (one candidate buffer each)
+BUILD_CHUNK = 64
+
+
+@dataclass
+class VerletList:
+    """The neighbours j != i of every particle i closer than ``radius`` (support + skin) when
+    the list was built: ``index[start[i]:start[i + 1]]`` (uint32, in the cell order of the
+    build). Valid while no particle has moved by more than skin / 2 from its position at the
+    build (``x_built``, ``y_built``): then no pair can have come within the support unlisted.
+    A pass over the list must give the pairs beyond the support no weight (the kernels are zero
+    there; any other pair term must be masked)."""
+
+    radius: float
+    skin: float
+    tiny: float  # pairs closer than this are left out (the particle itself)
+    start: np.ndarray  # (n + 1,) int64
+    index: np.ndarray  # (capacity,) uint32, capacity >= start[-1]
+    x_built: np.ndarray  # (n,) positions at the build
+    y_built: np.ndarray
+    builds: int = 0  # how many times it was built (diagnostics and tests)
+    fresh: bool = False  # built, and not invalidated since (the particles were reordered)
+
+    @staticmethod
+    def allocate(n: int, *, support: float, skin: float, tiny: float) -> "VerletList":
+        """An empty list (invalid until built) for pairs closer than support + skin (m)."""
+        if skin < 0:
+            raise ValueError(f"skin must be >= 0, got {skin}")
+        return VerletList(support + skin, skin, tiny, np.zeros(n + 1, np.int64),
+                          np.empty(0, np.uint32), np.full(n, np.inf), np.full(n, np.inf))
+
+    @property
+    def n(self) -> int:
+        return int(self.start.shape[0]) - 1
+
+    def valid_for(self, x: np.ndarray, y: np.ndarray) -> bool:
+        """Whether the list still holds every pair closer than the support at positions x, y."""
+        if not self.fresh or x.shape[0] != self.n:
+            return False
+        return max_displacement2(x, y, self.x_built, self.y_built) <= 0.25 * self.skin * self.skin
+
+    def invalidate(self) -> None:
+        """The particles were reordered or added: rebuild before the next use. The positions
+        of the last build are kept (``displacement`` still reads them)."""
+        self.fresh = False
+
+    def displacement(self, x: np.ndarray, y: np.ndarray, n: int) -> float:
+        """The largest distance (m) any of the first n particles moved since the last build
+        (inf before the first build, or when the build had fewer particles)."""
+        if self.x_built.shape[0] < n:
+            return math.inf
+        return math.sqrt(max_displacement2(x[:n], y[:n], self.x_built[:n], self.y_built[:n]))
+
+    def build(self, x: np.ndarray, y: np.ndarray, cells: CellList) -> None:
+        """Rebuild from a cell list built at x, y (cells of side >= ``radius``)."""
+        n = x.shape[0]
+        if cells.grid.cell_size < self.radius:
+            raise ValueError(f"cells of {cells.grid.cell_size} m are smaller than the list's radius {self.radius} m")
+        if self.n != n:
+            self.start = np.zeros(n + 1, np.int64)
+            self.x_built = np.empty(n)
+            self.y_built = np.empty(n)
+        radius2 = self.radius * self.radius
+        tiny2 = self.tiny * self.tiny
+        args = (x, y, cells.cell_of, cells.cell_start, cells.order, cells.grid.ncx, radius2, tiny2)
+        count_within(*args, self.start)
+        total = row_starts(self.start)
+        if self.index.shape[0] < total:  # grow with slack: the count changes a little per build
+            self.index = np.empty(int(total * 1.1) + 64, np.uint32)
+        fill_within(*args, self.start, self.index)
+        self.x_built[:] = x
+        self.y_built[:] = y
+        self.builds += 1
+        self.fresh = True
+
+
+@njit(parallel=True, cache=True)
+def max_displacement2(x, y, x0, y0):
+    """max_i |r_i - r0_i|^2."""
+    d = 0.0
+    for i in prange(x.shape[0]):
+        dx = x[i] - x0[i]
+        dy = y[i] - y0[i]
+        d = max(d, dx * dx + dy * dy)
+    return d
+
+
+@njit(parallel=True, cache=True)
+def count_within(x, y, cell_of, cell_start, order, ncx, radius2, tiny2, start):
+    """start[i + 1] = the number of neighbours of particle i within the radius (start[0] = 0)."""
+    n = x.shape[0]
+    start[0] = 0
+    for chunk in prange((n + BUILD_CHUNK - 1) // BUILD_CHUNK):
+        lo = chunk * BUILD_CHUNK
+        hi = min(lo + BUILD_CHUNK, n)
+        buf = np.empty(chunk_capacity(lo, hi, cell_of, cell_start, ncx), np.uint32)
+        for i in range(lo, hi):
+            start[i + 1] = neighbours_within(x[i], y[i], cell_of[i], x, y, cell_start, order,
+                                             ncx, radius2, tiny2, buf)
+
+
+@njit(cache=True)
+def row_starts(start):
+    """Counts start[1:] -> row offsets (cumulative sum in place); returns the total."""
+    for i in range(1, start.shape[0]):
+        start[i] += start[i - 1]
+    return start[start.shape[0] - 1]
+
+
+@njit(parallel=True, cache=True)
+def fill_within(x, y, cell_of, cell_start, order, ncx, radius2, tiny2, start, index):
+    """index[start[i]:start[i + 1]] = the neighbours of particle i within the radius."""
+    n = x.shape[0]
+    for chunk in prange((n + BUILD_CHUNK - 1) // BUILD_CHUNK):
+        lo = chunk * BUILD_CHUNK
+        hi = min(lo + BUILD_CHUNK, n)
+        buf = np.empty(chunk_capacity(lo, hi, cell_of, cell_start, ncx), np.uint32)
+        for i in range(lo, hi):
+            cnt = neighbours_within(x[i], y[i], cell_of[i], x, y, cell_start, order, ncx,
+                                    radius2, tiny2, buf)
+            a = start[i]
+            for t in range(cnt):
+                index[a + t] = buf[t]

@@ -62,6 +62,9 @@ class Scheme:
     sps_lagged: bool = False
     shifting_pass: Callable | None = None
     wall_pass: Callable | None = None
+    #: the rates and SPS passes take a stored neighbour list (start, index: the CPU backend,
+    #: ``neighbors.VerletList``) instead of the cell list (cell_of, cell_start, order, ncx)
+    listed: bool = False
 
     def params(self, *, dx: float, c0: float) -> StepParams:
         cfg = self.config
@@ -142,4 +145,4 @@ def build_scheme(config: SchemeConfig, *, dx: float | None = None, c0: float | N
     )
     shift = cpu.make_shifting_loop(kernel.w, kernel.fw, kernel.support) if config.shifting != "none" else None
     wall = cpu.make_wall_loop(kernel.w, kernel.support) if config.wall == "adami" else None
-    return Scheme(config, kernel, rates, sps_pass, filt, lagged, shift, wall)
+    return Scheme(config, kernel, rates, sps_pass, filt, lagged, shift, wall, listed=backend is cpu)

@@ -13,7 +13,7 @@ from .backends import cpu_update
 from .bodies import BodySet
 from .config import SchemeConfig
 from .integrators import INTEGRATORS
-from .neighbors import CellGrid, CellList
+from .neighbors import CellGrid, CellList, VerletList
 from .physics.eos import tait_b
 from .physics.timestep import step_from_maxima, time_step
 from .scheme import build_scheme
@@ -188,9 +188,19 @@ class Simulation:
         self._scratch = {}  # dtype -> spare array of the particle count, for the re-sort
         xmin, xmax, ymin, ymax = domain
         margin = 4 * self.h
+        support = self.scheme.kernel.support * self.h
+        # the CPU passes read a stored neighbour list with a skin (cells of support + skin)
+        self.neighbours = None
+        skin = 0.0
+        if self.scheme.listed:
+            skin = self.config.neighbour_skin * self.h
+            self.neighbours = VerletList.allocate(particles.n, support=support, skin=skin,
+                                                  tiny=1e-6 * self.h)
         self.grid = CellGrid.covering(xmin - margin, xmax + margin, ymin - margin, ymax + margin,
-                                      self.scheme.kernel.support * self.h)
+                                      support + skin)
         self.cells = CellList.allocate(self.grid, particles.n)
+        self._since_resort = 0  # steps since the particles were last reordered
+        self._moved = (0.0, 0.0, -1)  # (displacement, its growth in a step, builds) at a step start
         g = self.grid  # retired particles wait beyond the grid's last cell (clamped into it)
         self._park = (g.xmin + (g.ncx + 1) * g.cell_size, g.ymin + (g.ncy + 1) * g.cell_size)
         passes = []
@@ -227,7 +237,12 @@ class Simulation:
     def evaluate(self) -> None:
         p = self.particles
         t0 = time.perf_counter()
-        self.cells.build(p.x, p.y)
+        nl = self.neighbours
+        if nl is None:
+            self.cells.build(p.x, p.y)
+        elif not nl.valid_for(p.x, p.y):
+            self.cells.build(p.x, p.y)
+            nl.build(p.x, p.y, self.cells)
         t1 = time.perf_counter()
         for run_pass in self._passes:
             run_pass()
@@ -240,15 +255,24 @@ class Simulation:
         self.scheme.wall_pass(p.x, p.y, p.rho, p.p, w.pr, p.kind, p.body, b.ax, b.ay, c.cell_of,
                               c.cell_start, c.order, self.grid.ncx, self.params)
 
+    def _neighbour_args(self) -> tuple:
+        """The neighbourhood arguments of the rates and SPS passes: the stored list (CPU) or
+        the cell list (CUDA)."""
+        nl = self.neighbours
+        if nl is not None:
+            return nl.start, nl.index
+        c = self.cells
+        return c.cell_of, c.cell_start, c.order, self.grid.ncx
+
     def _sps_pass(self) -> None:
-        p, w, c = self.particles, self.work, self.cells
-        self.scheme.sps_pass(p.x, p.y, p.u, p.v, p.rho, p.m, p.kind, c.cell_of, c.cell_start,
-                             c.order, self.grid.ncx, self.params, w.txx, w.txy, w.tyy)
+        p, w = self.particles, self.work
+        self.scheme.sps_pass(p.x, p.y, p.u, p.v, p.rho, p.m, p.kind, *self._neighbour_args(),
+                             self.params, w.txx, w.txy, w.tyy)
 
     def _rates_pass(self) -> None:
-        p, w, c = self.particles, self.work, self.cells
+        p, w = self.particles, self.work
         self.scheme.rates(p.x, p.y, p.u, p.v, p.rho, w.pr, p.m, p.kind, w.txx, w.txy, w.tyy,
-                          c.cell_of, c.cell_start, c.order, self.grid.ncx, self.params,
+                          *self._neighbour_args(), self.params,
                           w.drho, w.ax, w.ay, w.xu, w.xv, w.vsig, w.fbx, w.fby,
                           w.nxx, w.nxy, w.nyy)
         if self._lagged:  # the stress just computed is the one the next evaluation reads
@@ -303,9 +327,15 @@ class Simulation:
         self.work = new
         if self.cells.cell_of.shape[0] != n:
             self.cells = CellList.allocate(self.grid, n)
+        if self.neighbours is not None:  # the ghosts changed
+            self.neighbours.invalidate()
 
     def step(self) -> float:
         """Advance one time step; returns the dt used."""
+        t_sort = time.perf_counter()
+        if self.neighbours is not None and self._resort_due():
+            self._resort()  # before the ghosts: their sources are chosen after it
+        t_sort = time.perf_counter() - t_sort
         self.rebuild_ghosts()
         dt = self.dt
         inside = self.timings["neighbours"] + self.timings["forces"]
@@ -327,18 +357,39 @@ class Simulation:
         else:  # (max |a|^2, max vsig) over the rates of this step's evaluation
             self.dt = step_from_maxima(maxima[0], maxima[1], self.h, self.c0, self.config.cfl,
                                        self.params.nu0)
-        if self.step_count % self.config.resort_every == 0:
+        self._since_resort += 1
+        if self.neighbours is None and self._since_resort >= self.config.resort_every:
             self._resort()
         t3 = time.perf_counter()
         inside = self.timings["neighbours"] + self.timings["forces"] - inside
-        self.timings["integration"] += (t1 - t0) - inside + (t3 - t2)
+        self.timings["integration"] += (t1 - t0) - inside + (t3 - t2) + t_sort
         self.timings["filter"] += t2 - t1
         return dt
+
+    def _resort_due(self) -> bool:
+        """Whether to reorder the particles (and so rebuild the neighbour list) before this
+        step: when the list would likely go stale at this step's evaluation (the displacement
+        since its build plus twice its last growth in one step reaches half the skin; should
+        the guess fail, the evaluation rebuilds the list anyway), or resort_every steps after the
+        last reordering."""
+        nl = self.neighbours
+        p = self.particles
+        d = nl.displacement(p.x, p.y, self.n_real)
+        d_last, growth, builds = self._moved
+        if builds == nl.builds:  # no build since the last step: d grew by this much
+            growth = max(d - d_last, 0.0)
+        self._moved = (d, growth, nl.builds)
+        stale = nl.skin > 0 and d + 2.0 * growth > 0.5 * nl.skin
+        return stale or self._since_resort >= self.config.resort_every
 
     def _resort(self) -> None:
         """Reorder particles (and the carried rates) by cell for memory locality. Without
         ghosts this allocates nothing: each array is gathered into a spare array of its dtype,
         which then takes its place (the old array becomes the spare)."""
+        self._since_resort = 0
+        if self.neighbours is not None:  # the order of the last evaluation, by the current cells
+            self.cells.build(self.particles.x, self.particles.y)
+            self.neighbours.invalidate()
         order = self.cells.order  # overwritten only by the next binning
         if self.n_real < order.size:
             order = order[order < self.n_real]

@@ -33,7 +33,7 @@ from functools import lru_cache
 import numpy as np
 from numba import njit, prange
 
-from ..neighbors import chunk_capacity, neighbours_within, row_range
+from ..neighbors import row_range
 from ..physics.continuity import continuity_term
 from ..physics.momentum import pressure_term
 from ..physics.turbulence import sps_stress
@@ -49,15 +49,6 @@ CHUNK = 64
 #: body-force share, then keep NaN semantics); the loops test no value for NaN, so a NaN still
 #: propagates through the arithmetic to the run's checks (``Simulation.check``)
 PAIR_FASTMATH = {"reassoc", "nsz", "contract", "arcp", "nnan"}
-
-
-@njit(inline="always", cache=True)
-def chunk_work(chunk, n, cell_of, cell_start, ncx):
-    """Particles lo..hi-1 of work item ``chunk`` and the neighbour buffer they share (sized for
-    the largest candidate count among them)."""
-    lo = chunk * CHUNK
-    hi = min(lo + CHUNK, n)
-    return lo, hi, np.empty(chunk_capacity(lo, hi, cell_of, cell_start, ncx), np.uint32)
 
 
 @lru_cache(maxsize=None)
@@ -80,16 +71,18 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
         from ..physics.turbulence import no_velocity_gradient as gradient
 
     @njit(fastmath=PAIR_FASTMATH, error_model="numpy")
-    def boundary_sums(i, nbr, cnt, x, y, u, v, m, prm):
-        """Continuity and signal speed of a boundary particle over its neighbours nbr[:cnt]."""
+    def boundary_sums(i, nbr, lo, hi, x, y, u, v, m, prm):
+        """Continuity and signal speed of a boundary particle over its listed neighbours
+        nbr[lo:hi] (pairs beyond the support have no kernel weight; the signal speed is masked)."""
         h = prm.h
+        support2 = (support * h) ** 2
         xi = x[i]
         yi = y[i]
         ui = u[i]
         vi = v[i]
         d = 0.0
         mubits = 0  # max_j mu_ij as its bit pattern (see slamsph.backends.simd)
-        for t in range(cnt):
+        for t in range(lo, hi):
             j = nbr[t]
             dx = xi - x[j]
             dy = yi - y[j]
@@ -98,15 +91,18 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
             du = ui - u[j]
             dv = vi - v[j]
             d += continuity_term(j, m, du, dv, fw * dx, fw * dy)
-            mubits = max(mubits, as_bits(abs(h * (du * dx + dv * dy) / (r2 + prm.eta2))))
+            mu = abs(h * (du * dx + dv * dy) / (r2 + prm.eta2))
+            mubits = max(mubits, as_bits(mu if r2 < support2 else 0.0))
         return d, from_bits(mubits)
 
     @njit(fastmath=PAIR_FASTMATH, error_model="numpy")
-    def fluid_sums(i, nbr, cnt, x, y, u, v, rho, pr, m, kind, txx, txy, tyy, prm):
-        """All pair sums of a fluid particle over its neighbours nbr[:cnt] (one loop with no
-        test per pair, which LLVM vectorises)."""
+    def fluid_sums(i, nbr, lo, hi, x, y, u, v, rho, pr, m, kind, txx, txy, tyy, prm):
+        """All pair sums of a fluid particle over its listed neighbours nbr[lo:hi] (one loop
+        with no test per pair, which LLVM vectorises; pairs beyond the support have no kernel
+        weight, the signal speed is masked)."""
         h = prm.h
         eta2 = prm.eta2
+        support2 = (support * h) ** 2
         xi = x[i]
         yi = y[i]
         ui = u[i]
@@ -123,7 +119,7 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
         g12 = 0.0
         g21 = 0.0
         g22 = 0.0
-        for t in range(cnt):
+        for t in range(lo, hi):
             j = nbr[t]
             dx = xi - x[j]
             dy = yi - y[j]
@@ -137,7 +133,8 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
             ir2e = 1.0 / (r2 + eta2)
             d += continuity_term(j, m, du, dv, gx, gy)
             d += diffusion(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm)
-            mubits = max(mubits, as_bits(abs(h * (du * dx + dv * dy) * ir2e)))
+            mu = abs(h * (du * dx + dv * dy) * ir2e)
+            mubits = max(mubits, as_bits(mu if r2 < support2 else 0.0))
             s = pressure_term(i, j, pr, m)
             vx, vy = viscosity(i, j, rho, m, dx, dy, ir2e, du, dv, gx, gy, prm)
             tx, ty = sps(i, j, txx, txy, tyy, m, gx, gy)
@@ -159,19 +156,15 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
         return d, from_bits(mubits), axi, ayi, xsu, xsv, bx, by, g11, g12, g21, g22
 
     @njit(parallel=True, cache=False)
-    def rates(x, y, u, v, rho, pr, m, kind, txx, txy, tyy,
-              cell_of, cell_start, order, ncx, prm,
+    def rates(x, y, u, v, rho, pr, m, kind, txx, txy, tyy, start, nbr, prm,
               drho, ax, ay, xu, xv, vsig, fbx, fby, nxx, nxy, nyy):
         n = x.shape[0]
-        support2 = (support * prm.h) ** 2
-        tiny = 1e-12 * prm.h * prm.h
         for chunk in prange((n + CHUNK - 1) // CHUNK):
-            lo, hi, nbr = chunk_work(chunk, n, cell_of, cell_start, ncx)
-            for i in range(lo, hi):
-                cnt = neighbours_within(x[i], y[i], cell_of[i], x, y, cell_start, order, ncx,
-                                        support2, tiny, nbr)
+            for i in range(chunk * CHUNK, min(chunk * CHUNK + CHUNK, n)):
+                lo = start[i]
+                hi = start[i + 1]
                 if kind[i] != FLUID:
-                    drho[i], vsig[i] = boundary_sums(i, nbr, cnt, x, y, u, v, m, prm)
+                    drho[i], vsig[i] = boundary_sums(i, nbr, lo, hi, x, y, u, v, m, prm)
                     fbx[i] = 0.0
                     fby[i] = 0.0
                     ax[i] = 0.0
@@ -184,8 +177,8 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
                         nyy[i] = 0.0
                     continue
                 (drho[i], vsig[i], axi, ayi, xsu, xsv, fbx[i], fby[i],
-                 g11, g12, g21, g22) = fluid_sums(i, nbr, cnt, x, y, u, v, rho, pr, m, kind,
-                                                  txx, txy, tyy, prm)
+                 g11, g12, g21, g22) = fluid_sums(i, nbr, lo, hi, x, y, u, v, rho, pr, m,
+                                                  kind, txx, txy, tyy, prm)
                 ax[i] = axi + prm.gx
                 ay[i] = ayi + prm.gy
                 xu[i] = prm.eps_xsph * xsu
@@ -207,8 +200,9 @@ def make_sps_loop(fw_fn, support):
     from ..physics.turbulence import velocity_gradient_term
 
     @njit(fastmath=PAIR_FASTMATH, error_model="numpy")
-    def gradient_sums(i, nbr, cnt, x, y, u, v, rho, m, prm):
-        """Velocity gradient of particle i over its neighbours nbr[:cnt] (vectorised loop)."""
+    def gradient_sums(i, nbr, lo, hi, x, y, u, v, rho, m, prm):
+        """Velocity gradient of particle i over its listed neighbours nbr[lo:hi] (vectorised
+        loop; pairs beyond the support have no kernel weight)."""
         h = prm.h
         xi = x[i]
         yi = y[i]
@@ -218,7 +212,7 @@ def make_sps_loop(fw_fn, support):
         dudy = 0.0
         dvdx = 0.0
         dvdy = 0.0
-        for t in range(cnt):
+        for t in range(lo, hi):
             j = nbr[t]
             dx = xi - x[j]
             dy = yi - y[j]
@@ -231,21 +225,17 @@ def make_sps_loop(fw_fn, support):
         return dudx, dudy, dvdx, dvdy
 
     @njit(parallel=True, cache=False)
-    def sps_pass(x, y, u, v, rho, m, kind, cell_of, cell_start, order, ncx, prm, txx, txy, tyy):
+    def sps_pass(x, y, u, v, rho, m, kind, start, nbr, prm, txx, txy, tyy):
         n = x.shape[0]
-        support2 = (support * prm.h) ** 2
-        tiny = 1e-12 * prm.h * prm.h
         for chunk in prange((n + CHUNK - 1) // CHUNK):
-            lo, hi, nbr = chunk_work(chunk, n, cell_of, cell_start, ncx)
-            for i in range(lo, hi):
+            for i in range(chunk * CHUNK, min(chunk * CHUNK + CHUNK, n)):
                 if kind[i] != FLUID:
                     txx[i] = 0.0
                     txy[i] = 0.0
                     tyy[i] = 0.0
                     continue
-                cnt = neighbours_within(x[i], y[i], cell_of[i], x, y, cell_start, order, ncx,
-                                        support2, tiny, nbr)
-                dudx, dudy, dvdx, dvdy = gradient_sums(i, nbr, cnt, x, y, u, v, rho, m, prm)
+                dudx, dudy, dvdx, dvdy = gradient_sums(i, nbr, start[i], start[i + 1], x, y, u,
+                                                       v, rho, m, prm)
                 a, b, cc = sps_stress(dudx, dudy, dvdx, dvdy, prm.cs, prm.ci, prm.dl)
                 irho = 1.0 / rho[i]
                 txx[i] = a * irho
