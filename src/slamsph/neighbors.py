@@ -188,10 +188,6 @@ def neighbor_pairs(x: np.ndarray, y: np.ndarray, radius: float, grid: CellGrid) 
     return pairs
 
 
-#: particles per parallel work item of the list's build (one candidate buffer each)
-BUILD_CHUNK = 64
-
-
 @dataclass
 class VerletList:
     """The neighbours j != i of every particle i closer than ``radius`` (support + skin) when
@@ -242,7 +238,8 @@ class VerletList:
         return math.sqrt(max_displacement2(x[:n], y[:n], self.x_built[:n], self.y_built[:n]))
 
     def build(self, x: np.ndarray, y: np.ndarray, cells: CellList) -> None:
-        """Rebuild from a cell list built at x, y (cells of side >= ``radius``)."""
+        """Rebuild from a cell list built at x, y (cells of side >= ``radius``). Faster when
+        the particles are in the cells' order (``cells.order`` the identity: just re-sorted)."""
         n = x.shape[0]
         if cells.grid.cell_size < self.radius:
             raise ValueError(f"cells of {cells.grid.cell_size} m are smaller than the list's radius {self.radius} m")
@@ -252,7 +249,8 @@ class VerletList:
             self.y_built = np.empty(n)
         radius2 = self.radius * self.radius
         tiny2 = self.tiny * self.tiny
-        args = (x, y, cells.cell_of, cells.cell_start, cells.order, cells.grid.ncx, radius2, tiny2)
+        args = (x, y, cells.cell_of, cells.cell_start, cells.order, cells.grid.ncx, radius2, tiny2,
+                is_identity(cells.order))
         count_within(*args, self.start)
         total = row_starts(self.start)
         if self.index.shape[0] < total:  # grow with slack: the count changes a little per build
@@ -275,18 +273,43 @@ def max_displacement2(x, y, x0, y0):
     return d
 
 
+@njit(cache=True)
+def is_identity(order):
+    """Whether order[k] == k for all k."""
+    for k in range(order.shape[0]):
+        if order[k] != k:
+            return False
+    return True
+
+
+@njit(inline="always", cache=True)
+def _within(xi, yi, j, x, y, radius2, tiny2):
+    dx = xi - x[j]
+    dy = yi - y[j]
+    r2 = dx * dx + dy * dy
+    return (r2 < radius2) & (r2 >= tiny2)
+
+
 @njit(parallel=True, cache=True)
-def count_within(x, y, cell_of, cell_start, order, ncx, radius2, tiny2, start):
-    """start[i + 1] = the number of neighbours of particle i within the radius (start[0] = 0)."""
+def count_within(x, y, cell_of, cell_start, order, ncx, radius2, tiny2, direct, start):
+    """start[i + 1] = the number of particles j with tiny2 <= |r_i - r_j|^2 < radius2 in the
+    3x3 cells around particle i's (start[0] = 0). ``direct``: the particles are in cell order
+    (order[k] == k), so candidates are read without the indirection (vectorised)."""
     n = x.shape[0]
     start[0] = 0
-    for chunk in prange((n + BUILD_CHUNK - 1) // BUILD_CHUNK):
-        lo = chunk * BUILD_CHUNK
-        hi = min(lo + BUILD_CHUNK, n)
-        buf = np.empty(chunk_capacity(lo, hi, cell_of, cell_start, ncx), np.uint32)
-        for i in range(lo, hi):
-            start[i + 1] = neighbours_within(x[i], y[i], cell_of[i], x, y, cell_start, order,
-                                             ncx, radius2, tiny2, buf)
+    for i in prange(n):
+        xi = x[i]
+        yi = y[i]
+        cnt = 0
+        for dyc in range(-1, 2):
+            lo, hi = row_range(cell_start, cell_of[i], dyc, ncx)
+            if direct:
+                for k in range(lo, hi):
+                    cnt += _within(xi, yi, k, x, y, radius2, tiny2)
+            else:
+                for k in range(lo, hi):
+                    cnt += _within(xi, yi, order[k], x, y, radius2, tiny2)
+        start[i + 1] = cnt
 
 
 @njit(cache=True)
@@ -298,16 +321,18 @@ def row_starts(start):
 
 
 @njit(parallel=True, cache=True)
-def fill_within(x, y, cell_of, cell_start, order, ncx, radius2, tiny2, start, index):
-    """index[start[i]:start[i + 1]] = the neighbours of particle i within the radius."""
-    n = x.shape[0]
-    for chunk in prange((n + BUILD_CHUNK - 1) // BUILD_CHUNK):
-        lo = chunk * BUILD_CHUNK
-        hi = min(lo + BUILD_CHUNK, n)
-        buf = np.empty(chunk_capacity(lo, hi, cell_of, cell_start, ncx), np.uint32)
-        for i in range(lo, hi):
-            cnt = neighbours_within(x[i], y[i], cell_of[i], x, y, cell_start, order, ncx,
-                                    radius2, tiny2, buf)
-            a = start[i]
-            for t in range(cnt):
-                index[a + t] = buf[t]
+def fill_within(x, y, cell_of, cell_start, order, ncx, radius2, tiny2, direct, start, index):
+    """index[start[i]:start[i + 1]] = those particles (``count_within``), in cell order. A branch
+    per candidate: the hits come in runs (particles sorted by cell), which the branch predictor
+    follows; measured faster here than a branch-free compaction (22 vs 29 ms a pass)."""
+    for i in prange(x.shape[0]):
+        xi = x[i]
+        yi = y[i]
+        t = start[i]
+        for dyc in range(-1, 2):
+            lo, hi = row_range(cell_start, cell_of[i], dyc, ncx)
+            for k in range(lo, hi):
+                j = k if direct else order[k]
+                if _within(xi, yi, j, x, y, radius2, tiny2):
+                    index[t] = j
+                    t += 1

@@ -55,6 +55,9 @@ class Workspace:
     #: particles
     CARRIED = ("drho", "ax", "ay", "xu", "xv", "fbx", "fby", "txx", "txy", "tyy")
     LAGGED = ("nxx", "nxy", "nyy")
+    #: also live at an evaluation: the integrator's saved state (from its predictor to its
+    #: corrector) and p/rho^2 (from the equation of state)
+    SAVED = ("x0", "y0", "u0", "v0", "rho0", "pr")
 
     @staticmethod
     def allocate(n: int, *, lagged: bool = False) -> "Workspace":
@@ -200,7 +203,6 @@ class Simulation:
                                       support + skin)
         self.cells = CellList.allocate(self.grid, particles.n)
         self._since_resort = 0  # steps since the particles were last reordered
-        self._moved = (0.0, 0.0, -1)  # (displacement, its growth in a step, builds) at a step start
         g = self.grid  # retired particles wait beyond the grid's last cell (clamped into it)
         self._park = (g.xmin + (g.ncx + 1) * g.cell_size, g.ymin + (g.ncy + 1) * g.cell_size)
         passes = []
@@ -241,6 +243,8 @@ class Simulation:
         if nl is None:
             self.cells.build(p.x, p.y)
         elif not nl.valid_for(p.x, p.y):
+            self._resort()  # the list's build then reads the positions in memory order
+            p = self.particles
             self.cells.build(p.x, p.y)
             nl.build(p.x, p.y, self.cells)
         t1 = time.perf_counter()
@@ -332,10 +336,6 @@ class Simulation:
 
     def step(self) -> float:
         """Advance one time step; returns the dt used."""
-        t_sort = time.perf_counter()
-        if self.neighbours is not None and self._resort_due():
-            self._resort()  # before the ghosts: their sources are chosen after it
-        t_sort = time.perf_counter() - t_sort
         self.rebuild_ghosts()
         dt = self.dt
         inside = self.timings["neighbours"] + self.timings["forces"]
@@ -362,34 +362,25 @@ class Simulation:
             self._resort()
         t3 = time.perf_counter()
         inside = self.timings["neighbours"] + self.timings["forces"] - inside
-        self.timings["integration"] += (t1 - t0) - inside + (t3 - t2) + t_sort
+        self.timings["integration"] += (t1 - t0) - inside + (t3 - t2)
         self.timings["filter"] += t2 - t1
         return dt
 
-    def _resort_due(self) -> bool:
-        """Whether to reorder the particles (and so rebuild the neighbour list) before this
-        step: when the list would likely go stale at this step's evaluation (the displacement
-        since its build plus twice its last growth in one step reaches half the skin; should
-        the guess fail, the evaluation rebuilds the list anyway), or resort_every steps after the
-        last reordering."""
-        nl = self.neighbours
-        p = self.particles
-        d = nl.displacement(p.x, p.y, self.n_real)
-        d_last, growth, builds = self._moved
-        if builds == nl.builds:  # no build since the last step: d grew by this much
-            growth = max(d - d_last, 0.0)
-        self._moved = (d, growth, nl.builds)
-        stale = nl.skin > 0 and d + 2.0 * growth > 0.5 * nl.skin
-        return stale or self._since_resort >= self.config.resort_every
-
     def _resort(self) -> None:
-        """Reorder particles (and the carried rates) by cell for memory locality. Without
+        """Reorder particles (and the workspace) by cell for memory locality. Without
         ghosts this allocates nothing: each array is gathered into a spare array of its dtype,
-        which then takes its place (the old array becomes the spare)."""
+        which then takes its place (the old array becomes the spare).
+
+        With a neighbour list (CPU) this runs at every build of the list, which can come in the
+        middle of a step (at the evaluation), so every workspace array is reordered, the
+        integrator's saved state included; otherwise every ``resort_every`` steps, between
+        steps, with the cells of the last evaluation."""
         self._since_resort = 0
-        if self.neighbours is not None:  # the order of the last evaluation, by the current cells
+        names = Workspace.CARRIED
+        if self.neighbours is not None:
             self.cells.build(self.particles.x, self.particles.y)
             self.neighbours.invalidate()
+            names = Workspace.SAVED + Workspace.CARRIED
         order = self.cells.order  # overwritten only by the next binning
         if self.n_real < order.size:
             order = order[order < self.n_real]
@@ -398,7 +389,7 @@ class Simulation:
         scratch = self._scratch
         self.particles.take(order, scratch)
         w = self.work
-        for name in Workspace.CARRIED:
+        for name in names:
             setattr(w, name, _take_into(getattr(w, name), order, scratch))
 
     def check(self) -> None:
