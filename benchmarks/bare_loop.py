@@ -9,7 +9,11 @@ Three traversals are timed:
   cells-h   cells of side h, 5 rows x 5 cells (5 contiguous ranges): fewer candidates
             (25 h^2 instead of 36 h^2 of area) but more, shorter ranges
   compact   cells of side 2h; each particle's neighbours first compacted by a branch-free scan,
-            then summed in a loop LLVM vectorises (what slamsph's passes do since session 5)
+            then summed in a loop LLVM vectorises (slamsph's passes in session 5)
+  listed    the same vectorised sums over a stored neighbour list with a skin of 0.25 h
+            (``slamsph.neighbors.VerletList``, built once, outside the timing: it is reused over
+            steps; slamsph's passes since session 6). Its build is timed on its own
+            ("list-build": cell binning + count + fill, at the skin's radius)
 
     python benchmarks/bare_loop.py [--n 90000] [--threads 1 2] [--repeat 20] [--json]
 
@@ -84,30 +88,6 @@ def make_compact_pass():
 
     chunk = 64
 
-    @njit(fastmath={"reassoc", "nsz", "contract", "arcp", "nnan"}, error_model="numpy")
-    def sums(i, nbr, cnt, x, y, u, v, rho, p, m, h):
-        xi = x[i]
-        yi = y[i]
-        ui = u[i]
-        vi = v[i]
-        pri = p[i] / (rho[i] * rho[i])
-        d = 0.0
-        axi = 0.0
-        ayi = 0.0
-        for t in range(cnt):
-            j = nbr[t]
-            dx = xi - x[j]
-            dy = yi - y[j]
-            r = math.sqrt(dx * dx + dy * dy)
-            fw = cubic_dwdr(r, h) / r
-            gx = fw * dx
-            gy = fw * dy
-            d += m[j] * ((ui - u[j]) * gx + (vi - v[j]) * gy)
-            s = m[j] * (pri + p[j] / (rho[j] * rho[j]))
-            axi -= s * gx
-            ayi -= s * gy
-        return d, axi, ayi
-
     @njit(parallel=True)
     def bare(x, y, u, v, rho, p, m, cell_of, cell_start, order, ncx, h, drho, ax, ay):
         n = x.shape[0]
@@ -119,9 +99,47 @@ def make_compact_pass():
             for i in range(lo, hi):
                 cnt = neighbours_within(x[i], y[i], cell_of[i], x, y, cell_start, order, ncx,
                                         support2, 1e-12 * h * h, nbr)
-                drho[i], ax[i], ay[i] = sums(i, nbr, cnt, x, y, u, v, rho, p, m, h)
+                drho[i], ax[i], ay[i] = pair_sums(i, nbr, 0, cnt, x, y, u, v, rho, p, m, h)
 
     return bare
+
+
+def make_listed_pass():
+    """The two terms summed over a stored neighbour list (start, index)."""
+
+    @njit(parallel=True)
+    def bare(x, y, u, v, rho, p, m, start, index, h, drho, ax, ay):
+        for i in prange(x.shape[0]):
+            drho[i], ax[i], ay[i] = pair_sums(i, index, start[i], start[i + 1], x, y, u, v, rho, p, m, h)
+
+    return bare
+
+
+@njit(fastmath={"reassoc", "nsz", "contract", "arcp", "nnan"}, error_model="numpy")
+def pair_sums(i, nbr, lo, hi, x, y, u, v, rho, p, m, h):
+    """Continuity and pressure gradient of particle i over nbr[lo:hi] (vectorised by LLVM;
+    pairs beyond the support get the kernel's zero)."""
+    xi = x[i]
+    yi = y[i]
+    ui = u[i]
+    vi = v[i]
+    pri = p[i] / (rho[i] * rho[i])
+    d = 0.0
+    axi = 0.0
+    ayi = 0.0
+    for t in range(lo, hi):
+        j = nbr[t]
+        dx = xi - x[j]
+        dy = yi - y[j]
+        r = math.sqrt(dx * dx + dy * dy)
+        fw = cubic_dwdr(r, h) / r
+        gx = fw * dx
+        gy = fw * dy
+        d += m[j] * ((ui - u[j]) * gx + (vi - v[j]) * gy)
+        s = m[j] * (pri + p[j] / (rho[j] * rho[j]))
+        axi -= s * gx
+        ayi -= s * gy
+    return d, axi, ayi
 
 
 def setup(n_target: int, dx: float = 0.0028, seed: int = 0):
@@ -140,15 +158,19 @@ def setup(n_target: int, dx: float = 0.0028, seed: int = 0):
     return x, y, u, v, rho, p, m, 1.3 * dx
 
 
-def run(n_target=90_000, threads=(1, 2), repeat=20, reaches=(1, 2, "compact")):
+SKIN = 0.25  # of the listed traversal, in h (slamsph's default scheme.neighbour_skin)
+
+
+def run(n_target=90_000, threads=(1, 2), repeat=20, reaches=(1, 2, "compact", "listed")):
     x, y, u, v, rho, p, m, h = setup(n_target)
     n = x.size
     out = []
     for reach in reaches:
         compact = reach == "compact"
-        if compact:
+        listed = reach == "listed"
+        if compact or listed:
             reach = 1
-        cell = 2.0 * h / reach
+        cell = (2.0 + SKIN) * h if listed else 2.0 * h / reach  # listed: sorted by the list's cells
         x0, y0 = x.min() - 2 * cell, y.min() - 2 * cell
         ncx = int(math.ceil((x.max() - x0) / cell)) + 3
         ncy = int(math.ceil((y.max() - y0) / cell)) + 3
@@ -163,20 +185,49 @@ def run(n_target=90_000, threads=(1, 2), repeat=20, reaches=(1, 2, "compact")):
         drho, ax, ay = np.zeros(n), np.zeros(n), np.zeros(n)
         bare = make_compact_pass() if compact else make_pass(reach)
         args = (xs, ys, us, vs, rs, ps, ms, cell_of, cell_start, order, ncx, h, drho, ax, ay)
-        for t in threads:
-            numba.set_num_threads(t)
-            bare(*args)  # compile / warm
-            w0, c0 = time.perf_counter(), time.process_time()
-            for _ in range(repeat):
-                bare(*args)
-            wall = (time.perf_counter() - w0) / repeat
-            cpu = (time.process_time() - c0) / repeat
-            out.append({
-                "traversal": "compact" if compact else ("cells-2h" if reach == 1 else f"cells-{2 / reach:g}h"),
-                "threads": t, "particles": n, "wall_s_per_pass": wall, "cpu_s_per_pass": cpu,
-                "particle_evaluations_per_second": n / wall,
-                "per_thread_cpu_evaluations_per_second": n / (cpu / t) / t if cpu > 0 else None,
-            })
+        if listed:
+            build, args = listed_setup(xs, ys, h, SKIN)
+            args = (xs, ys, us, vs, rs, ps, ms, *args, h, drho, ax, ay)
+            bare = make_listed_pass()
+            out += time_threads(build, (), "list-build", threads, repeat, n)
+        name = "compact" if compact else "listed" if listed else (
+            "cells-2h" if reach == 1 else f"cells-{2 / reach:g}h")
+        out += time_threads(bare, args, name, threads, repeat, n)
+    return out
+
+
+def listed_setup(x, y, h, skin):
+    """(a function building the list, (start, index) of the built list) at skin * h."""
+    from slamsph.neighbors import CellGrid, CellList, VerletList
+
+    radius = (2.0 + skin) * h
+    grid = CellGrid.covering(x.min(), x.max(), y.min(), y.max(), radius)
+    cells = CellList.allocate(grid, x.size)
+    nl = VerletList.allocate(x.size, support=2.0 * h, skin=skin * h, tiny=1e-6 * h)
+
+    def build():
+        cells.build(x, y)
+        nl.build(x, y, cells)
+
+    build()
+    return build, (nl.start, nl.index)
+
+
+def time_threads(fn, args, name, threads, repeat, n):
+    out = []
+    for t in threads:
+        numba.set_num_threads(t)
+        fn(*args)  # compile / warm
+        w0, c0 = time.perf_counter(), time.process_time()
+        for _ in range(repeat):
+            fn(*args)
+        wall = (time.perf_counter() - w0) / repeat
+        cpu = (time.process_time() - c0) / repeat
+        out.append({
+            "traversal": name, "threads": t, "particles": n, "wall_s_per_pass": wall, "cpu_s_per_pass": cpu,
+            "particle_evaluations_per_second": n / wall,
+            "per_thread_cpu_evaluations_per_second": n / (cpu / t) / t if cpu > 0 else None,
+        })
     return out
 
 
@@ -194,7 +245,7 @@ def main(argv=None):
         return
     print(f"bare loop (continuity + pressure gradient), numba {numba.__version__}, load {load:.2f}")
     for r in res:
-        print(f"  {r['traversal']:9s} {r['threads']} thr  {r['particles']} particles  "
+        print(f"  {r['traversal']:10s} {r['threads']} thr  {r['particles']} particles  "
               f"{r['particle_evaluations_per_second'] / 1e6:6.2f} M evaluations/s  "
               f"(wall {r['wall_s_per_pass'] * 1e3:.2f} ms, cpu {r['cpu_s_per_pass'] * 1e3:.2f} ms per pass)")
 

@@ -58,11 +58,15 @@ def _numpy_traced() -> tracemalloc.DomainFilter:
 
 
 def simulation_bytes(sim) -> int:
-    """Bytes of the arrays a simulation holds (particles, workspace, cell list, spares)."""
+    """Bytes of the arrays a simulation holds (particles, workspace, cell list, neighbour list,
+    spares)."""
     total = sum(a.nbytes for a in sim.particles.as_dict().values())
     total += sum(getattr(sim.work, k).nbytes for k in sim.work.__dataclass_fields__)
     c = sim.cells
     total += c.cell_of.nbytes + c.cell_start.nbytes + c.order.nbytes + c.counts.nbytes
+    nl = sim.neighbours
+    if nl is not None:
+        total += nl.start.nbytes + nl.index.nbytes + nl.x_built.nbytes + nl.y_built.nbytes
     total += sum(a.nbytes for a in sim._scratch.values())
     return total
 

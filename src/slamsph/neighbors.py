@@ -53,19 +53,22 @@ class CellList:
     """Result of binning: ``order[cell_start[c]:cell_start[c+1]]`` are the particles of cell c."""
 
     grid: CellGrid
-    cell_of: np.ndarray  # (n,) int64 cell id of each particle
-    cell_start: np.ndarray  # (ncells + 1,) int64
-    order: np.ndarray  # (n,) int64 particle indices sorted by cell
-    counts: np.ndarray  # (ncells,) int64 scratch
+    cell_of: np.ndarray  # (n,) int32 cell id of each particle
+    cell_start: np.ndarray  # (ncells + 1,) int32
+    order: np.ndarray  # (n,) int32 particle indices sorted by cell
+    counts: np.ndarray  # (ncells,) int32 scratch
 
     @staticmethod
     def allocate(grid: CellGrid, n: int) -> "CellList":
+        """int32 ids and offsets (half the memory of int64): up to 2^31 - 1 particles and cells."""
+        if max(n, grid.ncells + 1) >= 2**31:
+            raise ValueError(f"{n} particles in {grid.ncells} cells: more than int32 can index")
         return CellList(
             grid,
-            np.empty(n, np.int64),
-            np.zeros(grid.ncells + 1, np.int64),
-            np.empty(n, np.int64),
-            np.zeros(grid.ncells, np.int64),
+            np.empty(n, np.int32),
+            np.zeros(grid.ncells + 1, np.int32),
+            np.empty(n, np.int32),
+            np.zeros(grid.ncells, np.int32),
         )
 
     def build(self, x: np.ndarray, y: np.ndarray) -> None:

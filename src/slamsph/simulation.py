@@ -60,10 +60,14 @@ class Workspace:
     SAVED = ("x0", "y0", "u0", "v0", "rho0", "pr")
 
     @staticmethod
-    def allocate(n: int, *, lagged: bool = False) -> "Workspace":
-        names = Workspace.__dataclass_fields__.keys()
-        return Workspace(**{k: np.zeros(n if lagged or k not in Workspace.LAGGED else 0)
-                            for k in names})
+    def allocate(n: int, *, lagged: bool = False, filtered: bool = True) -> "Workspace":
+        """Arrays of n particles; the lagged stress only if ``lagged``, the filter's output
+        only if ``filtered`` (empty otherwise)."""
+        unused = set() if lagged else set(Workspace.LAGGED)
+        if not filtered:
+            unused.add("rho_filtered")
+        return Workspace(**{k: np.zeros(0 if k in unused else n)
+                            for k in Workspace.__dataclass_fields__})
 
 
 @njit(parallel=True, cache=True)
@@ -187,7 +191,8 @@ class Simulation:
         self.n_real = particles.n  # particles past n_real are mirror ghosts
         self.mirror = mirror
         self._lagged = self.scheme.sps_lagged
-        self.work = Workspace.allocate(particles.n, lagged=self._lagged)
+        self.work = Workspace.allocate(particles.n, lagged=self._lagged,
+                                       filtered=self.scheme.filter_pass is not None)
         self._scratch = {}  # dtype -> spare array of the particle count, for the re-sort
         xmin, xmax, ymin, ymax = domain
         margin = 4 * self.h
@@ -202,7 +207,6 @@ class Simulation:
         self.grid = CellGrid.covering(xmin - margin, xmax + margin, ymin - margin, ymax + margin,
                                       support + skin)
         self.cells = CellList.allocate(self.grid, particles.n)
-        self._since_resort = 0  # steps since the particles were last reordered
         g = self.grid  # retired particles wait beyond the grid's last cell (clamped into it)
         self._park = (g.xmin + (g.ncx + 1) * g.cell_size, g.ymin + (g.ncy + 1) * g.cell_size)
         passes = []
@@ -319,7 +323,7 @@ class Simulation:
         particles keep their carried rates, ghosts take their sources' (mirrored)."""
         old = self.work
         nr = self.n_real
-        new = Workspace.allocate(n, lagged=self._lagged)
+        new = Workspace.allocate(n, lagged=self._lagged, filtered=self.scheme.filter_pass is not None)
         from .symmetry import ODD_WORK
 
         odd = set(ODD_WORK) | {"txy"}  # tau_xy changes sign under the mirror x -> -x
@@ -357,8 +361,7 @@ class Simulation:
         else:  # (max |a|^2, max vsig) over the rates of this step's evaluation
             self.dt = step_from_maxima(maxima[0], maxima[1], self.h, self.c0, self.config.cfl,
                                        self.params.nu0)
-        self._since_resort += 1
-        if self.neighbours is None and self._since_resort >= self.config.resort_every:
+        if self.neighbours is None and self.step_count % self.config.resort_every == 0:
             self._resort()
         t3 = time.perf_counter()
         inside = self.timings["neighbours"] + self.timings["forces"] - inside
@@ -375,7 +378,6 @@ class Simulation:
         middle of a step (at the evaluation), so every workspace array is reordered, the
         integrator's saved state included; otherwise every ``resort_every`` steps, between
         steps, with the cells of the last evaluation."""
-        self._since_resort = 0
         names = Workspace.CARRIED
         if self.neighbours is not None:
             self.cells.build(self.particles.x, self.particles.y)
@@ -391,6 +393,18 @@ class Simulation:
         w = self.work
         for name in names:
             setattr(w, name, _take_into(getattr(w, name), order, scratch))
+
+    def restore_neighbours(self, x_built: np.ndarray, y_built: np.ndarray) -> None:
+        """Rebuild the neighbour list exactly as it was built at positions (x_built, y_built)
+        of the real particles, in their current order (a checkpoint's): the particles are only
+        reordered at the list's builds, so this is the list of the run that wrote it (the same
+        pairs in the same order: a bitwise-identical continuation)."""
+        nl = self.neighbours
+        n = self.n_real
+        if nl is None or x_built.shape[0] != n or self.particles.n != n:
+            return
+        self.cells.build(x_built, y_built)
+        nl.build(x_built, y_built, self.cells)
 
     def check(self) -> None:
         """Retire as OUT the fluid particles that left the domain (by more than 2h) or whose

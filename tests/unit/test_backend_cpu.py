@@ -41,6 +41,30 @@ def test_steps_allocate_no_arrays():
     assert peak < n_bytes, f"steps allocated {peak} B (one float array is {n_bytes} B)"
 
 
+def test_the_neighbour_list_changes_no_answer():
+    """The passes over the stored neighbour list, reused while no particle moved by half the
+    skin, give the answers of a list rebuilt at every evaluation (skin 0) to round-off: with a
+    thin skin (0.02 h, rebuilt when the collapse has moved a particle by 0.01 h: the criterion
+    acts) and a thick one (0.5 h: many pairs beyond the support, masked)."""
+    steps = 40
+    runs = {}
+    for skin in (0.0, 0.02, 0.5):
+        sim = make_sim(neighbour_skin=skin)
+        for _ in range(steps):
+            sim.step()
+        p = sim.particles
+        o = np.argsort(p.pid)
+        runs[skin] = (sim.neighbours.builds, {k: getattr(p, k)[o] for k in ("x", "y", "u", "v", "rho")})
+    assert runs[0.0][0] == steps + 1  # at every evaluation (the first at the start)
+    assert 2 <= runs[0.02][0] <= steps // 4
+    assert runs[0.5][0] <= runs[0.02][0]
+    for skin in (0.02, 0.5):
+        for k, a in runs[0.0][1].items():
+            b = runs[skin][1][k]
+            scale = 1.0 if k in ("x", "y") else np.abs(a).max()
+            assert np.abs(a - b).max() / scale < 1e-10, (skin, k)
+
+
 def test_pressure_and_ratio_follow_the_density():
     sim = make_sim()
     for _ in range(5):

@@ -101,3 +101,70 @@ def test_the_compacted_neighbour_list_is_the_brute_force_set(n, seed, radius, sp
     expect = {(i, j) for i, j in brute(x, y, radius)
               if (x[i] - x[j]) ** 2 + (y[i] - y[j]) ** 2 >= 1e-30}
     assert got == expect
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    n=st.integers(1, 150),
+    seed=st.integers(0, 2**31 - 1),
+    radius=st.floats(0.02, 0.4),
+    skin=st.floats(0.0, 0.2),
+    spread=st.floats(0.05, 2.0),
+    presorted=st.booleans(),
+)
+def test_the_verlet_list_holds_the_brute_force_pairs(n, seed, radius, skin, spread, presorted):
+    """``VerletList.build`` stores exactly the pairs within support + skin, each once, whether the
+    particles are in cell order (the direct scan) or not (through ``order``)."""
+    from slamsph.neighbors import VerletList
+
+    rng = np.random.default_rng(seed)
+    x = rng.uniform(-spread, spread, n)
+    y = rng.uniform(0, spread, n)
+    grid = CellGrid.covering(x.min(), x.max(), y.min(), y.max(), radius + skin)
+    cl = CellList.allocate(grid, n)
+    cl.build(x, y)
+    if presorted:  # put the particles in cell order: the build then scans them directly
+        x, y = x[cl.order].copy(), y[cl.order].copy()
+        cl.build(x, y)
+        assert np.array_equal(cl.order, np.arange(n))
+    nl = VerletList.allocate(n, support=radius, skin=skin, tiny=1e-15)
+    nl.build(x, y, cl)
+    got = [(i, int(j)) for i in range(n) for j in nl.index[nl.start[i]:nl.start[i + 1]]]
+    assert len(got) == len(set(got))
+    assert set(got) == brute(x, y, radius + skin)
+    assert nl.valid_for(x, y)
+
+
+def test_the_verlet_list_goes_stale_at_half_the_skin():
+    """Valid while every particle has moved by at most skin / 2 (then no unlisted pair can be
+    within the support: each of the two moved at most skin / 2); invalid beyond, after a
+    reordering (``invalidate``) and for another particle count."""
+    from slamsph.neighbors import VerletList
+
+    rng = np.random.default_rng(3)
+    x = rng.uniform(0, 1, 400)
+    y = rng.uniform(0, 1, 400)
+    support, skin = 0.08, 0.02
+    grid = CellGrid.covering(0, 1, 0, 1, support + skin)
+    cl = CellList.allocate(grid, x.size)
+    cl.build(x, y)
+    nl = VerletList.allocate(x.size, support=support, skin=skin, tiny=1e-15)
+    assert not nl.valid_for(x, y)  # never built
+    nl.build(x, y, cl)
+    # move everything by just under skin / 2 in random directions: still valid, and complete
+    ang = rng.uniform(0, 2 * np.pi, x.size)
+    step = 0.499 * skin
+    x2, y2 = x + step * np.cos(ang), y + step * np.sin(ang)
+    assert nl.valid_for(x2, y2)
+    listed = {(i, int(j)) for i in range(x.size) for j in nl.index[nl.start[i]:nl.start[i + 1]]}
+    assert brute(x2, y2, support) <= listed
+    x3 = x2.copy()
+    x3[17] = x[17] + 0.501 * skin
+    y3 = y2.copy()
+    y3[17] = y[17]
+    assert not nl.valid_for(x3, y3)
+    assert nl.displacement(x3, y3, x.size) > 0.5 * skin
+    nl.invalidate()
+    assert not nl.valid_for(x, y)
+    nl.build(x, y, cl)
+    assert nl.valid_for(x, y) and not nl.valid_for(x[:-1], y[:-1])

@@ -1,28 +1,32 @@
-"""CPU backend: numba prange loops over particles, each visiting the three contiguous cell
-ranges of its neighbourhood (see ``slamsph.neighbors``). Gather form: every particle sums its
-own interactions, so no atomics are needed and the loops are race-free.
+"""CPU backend: numba prange loops over particles, each summing over its neighbours: those of
+the stored neighbour list (rates and SPS passes) or the three contiguous cell ranges of its
+neighbourhood (the other passes; see ``slamsph.neighbors``). Gather form: every particle sums
+its own interactions, so no atomics are needed and the loops are race-free.
 
 The factories take the njit physics terms chosen by ``slamsph.scheme`` and return a compiled
 loop; they are cached by the identity of those terms (in the process: numba's on-disk cache
 cannot key closures over other compiled functions, so each process compiles them once).
 
-Speed (issue 6): the rates and SPS passes work in two steps per particle. First the candidates
-of its 3x3 cells are scanned without a branch (``neighbours.neighbours_within``) and its
-neighbours (about 21 of about 61 candidates) written to a buffer; then one loop over that buffer
-sums every pair term with no test per pair (``fluid_sums``, ``gradient_sums``), which LLVM
-vectorises (4 pairs per AVX2 instruction, gathers for the neighbour's values). That needs
-reassociation of the sums (``PAIR_FASTMATH``: a round-off change, tested against the scalar
-code's answers in ``tests/unit/test_backend_golden.py``), numpy's error model (no
-ZeroDivisionError check per division), the signal-speed maximum over integer bit patterns
-(``backends.simd``) and terms without a call LLVM cannot vectorise (the Fourtakas term's power:
-``physics.continuity``). Dam break, default scheme, 1 thread: the rates pass 88 -> 61 ms.
+Speed (issue 6): the rates and SPS passes read a stored neighbour list
+(``slamsph.neighbors.VerletList``: the pairs within the support plus a skin, kept until a
+particle has moved by half the skin, so it is built once every several steps and shared by both
+passes and all evaluations in between). Per particle one loop over its listed neighbours sums
+every pair term with no test per pair, which LLVM vectorises (4 pairs per AVX2 instruction,
+gathers for the neighbour's values); pairs beyond the support get the kernel's zero, and the
+signal speed, the one pair term without a kernel factor, is masked. That needs reassociation of
+the sums (``PAIR_FASTMATH``: a round-off change, tested against the original scalar code's
+answers in ``tests/unit/test_backend_golden.py``), numpy's error model (no ZeroDivisionError
+check per division), the signal-speed maximum over integer bit patterns (``backends.simd``) and
+terms without a call LLVM cannot vectorise (the Fourtakas term's power: ``physics.continuity``).
+Dam break, default scheme, 1 thread (CPU time): the rates pass 88 ms (scalar, cells) -> 61
+(vectorised, cells, session 5) -> 42 (list); the SPS pass 27 -> 20 ms.
 Per pair the loops compute sqrt(r^2) once, the kernel gradient factor fw = (dW/dr)/r without a
 division where the kernel allows it (``Kernel.fw``), and 1/(r^2 + eta^2) once for all terms;
 per particle p/rho^2 (``pr``, with the pressure) and tau/rho^2 (with the SPS stress) are stored,
-so the pair terms need no division by rho_j^2. Particles are processed in chunks of ``CHUNK``;
-each chunk allocates one neighbour buffer (in compiled code, a few hundred small buffers per
-pass). The integrator's per-particle updates (fused with the equation of state) are in
-``slamsph.backends.cpu_update``.
+so the pair terms need no division by rho_j^2. Particles are processed in chunks of ``CHUNK``.
+The wall, filter, shifting and interpolation passes (not in the default scheme, or run rarely)
+scan the cell list directly. The integrator's per-particle updates (fused with the equation of
+state) are in ``slamsph.backends.cpu_update``.
 """
 
 from __future__ import annotations
@@ -40,8 +44,7 @@ from ..physics.turbulence import sps_stress
 from ..state import BODY, FLUID
 from .simd import as_bits, from_bits
 
-#: particles per parallel work item; each item allocates one neighbour buffer (its particles'
-#: largest candidate count) that its particles reuse
+#: particles per parallel work item
 CHUNK = 64
 #: floating-point flags of the pair loops: reassociation lets LLVM vectorise the sums over a
 #: particle's neighbours (the order of the additions then differs from the scalar loop's, a

@@ -6,6 +6,9 @@ A checkpoint is one ``.npz`` file (numpy's zip of arrays, no pickles) holding
   of the sums matters for a bitwise-identical continuation),
 * the integrator's carried workspace arrays (``Workspace.CARRIED``: the rates of the last
   evaluation that the next predictor step uses),
+* the positions at which the neighbour list was last built (``nl_x_built``, ``nl_y_built``; CPU
+  runs): the list is rebuilt from them as it was (``Simulation.restore_neighbours``); a
+  checkpoint without them (older, or CUDA) rebuilds it at the next evaluation,
 * the Simulation's ``t``, ``step_count``, ``dt`` and ``dt_floor`` as float64/int64 scalars,
 * a JSON document ``meta``: the resolved configuration text, the schedules' next times, the
   number of rows of each CSV, the state of the step hooks (frame writer), the format version.
@@ -63,6 +66,10 @@ def save_checkpoint(path: str | Path, sim, *, meta: dict) -> int:
     n = sim.n_real  # mirror ghosts are rebuilt from the real particles at every step
     arrays = {f"p_{name}": getattr(sim.particles, name)[:n] for name in ARRAY_NAMES}
     arrays.update({f"w_{name}": getattr(sim.work, name)[:n] for name in CARRIED})
+    nl = sim.neighbours
+    if nl is not None and nl.fresh:
+        arrays["nl_x_built"] = nl.x_built[:n]
+        arrays["nl_y_built"] = nl.y_built[:n]
     arrays["t"] = np.float64(sim.t)
     arrays["step_count"] = np.int64(sim.step_count)
     arrays["dt"] = np.float64(sim.dt)
@@ -94,6 +101,9 @@ def load_checkpoint(path: str | Path) -> Checkpoint:
                               f"this slamsph reads version {FORMAT_VERSION}")
     particles = Particles(**{n: np.ascontiguousarray(data[f"p_{n}"]) for n in ARRAY_NAMES})
     carried = {n: np.ascontiguousarray(data[f"w_{n}"]) for n in CARRIED}
+    for k in ("nl_x_built", "nl_y_built"):  # optional (see the module's docstring)
+        if k in data:
+            carried[k] = np.ascontiguousarray(data[k])
     return Checkpoint(particles, carried, float(data["t"]), int(data["step_count"]),
                       float(data["dt"]), float(data["dt_floor"]), meta)
 
@@ -112,6 +122,8 @@ def restore(sim, ckpt: Checkpoint) -> None:
     sim.dt = ckpt.dt
     sim.dt_floor = ckpt.dt_floor
     sim.bodies.restore_state(ckpt.meta.get("bodies"), sim.particles, sim.t)
+    if "nl_x_built" in ckpt.carried:
+        sim.restore_neighbours(ckpt.carried["nl_x_built"], ckpt.carried["nl_y_built"])
 
 
 class CheckpointSchedule:
