@@ -25,6 +25,7 @@ from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
+from numba import njit, prange
 
 from .backends.cpu import make_interpolation_loop
 from .state import FLUID
@@ -121,8 +122,16 @@ class SurgeFront:
 
     def sample(self, sim) -> list[float]:
         p = sim.particles
-        xf = p.x[p.kind == FLUID]
-        if xf.size == 0:
-            return [float("nan")]
-        dist = (xf - self.wall_x) * self.direction
-        return [float(dist.max() + 0.5 * sim.dx)]
+        n = sim.n_real
+        dist = _front_distance(p.x[:n], p.kind[:n], self.wall_x, float(self.direction))
+        return [float(dist + 0.5 * sim.dx)]
+
+
+@njit(parallel=True, cache=True)
+def _front_distance(x, kind, wall_x, direction):
+    """max over FLUID particles of (x - wall_x) * direction; nan if there is none."""
+    d = -np.inf
+    for i in prange(x.shape[0]):
+        if kind[i] == FLUID:
+            d = max(d, (x[i] - wall_x) * direction)
+    return d if d > -np.inf else np.nan

@@ -16,8 +16,14 @@ from ..state import FLUID
 
 @njit(inline="always", cache=True)
 def tait_pressure(rho, rho0, b, gamma):
-    """p = B ((rho/rho0)^gamma - 1)  (Monaghan 1994, Eq. 3.3)."""
-    return b * ((rho / rho0) ** gamma - 1.0)
+    """p = B ((rho/rho0)^gamma - 1)  (Monaghan 1994, Eq. 3.3). For gamma = 7 (the usual value)
+    the power is three products (x^7 = (x^2)^2 x^2 x, within a few ulp of the power, 10x
+    cheaper here: the integrator evaluates it for every particle twice a step)."""
+    x = rho / rho0
+    if gamma == 7.0:
+        x2 = x * x
+        return b * (x2 * x2 * x2 * x - 1.0)
+    return b * (x ** gamma - 1.0)
 
 
 @njit(inline="always", cache=True)
