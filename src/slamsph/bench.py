@@ -118,7 +118,7 @@ def bench_case(name: str, *, steps: int = 100, warmup: int = 3, dx: float | None
     arrays = simulation_bytes(sim)
 
     recorders = _recorders(case)
-    sim.cells.build(sim.particles.x, sim.particles.y)
+    sim.update_cells()
     for ms in recorders.values():  # compile the interpolation loops outside the timing
         for m in ms:
             m.sample(sim)
@@ -135,7 +135,7 @@ def bench_case(name: str, *, steps: int = 100, warmup: int = 3, dx: float | None
             sim.step()
             if recorders and (s + 1) % probe_every == 0:
                 ta = time.perf_counter()
-                sim.cells.build(sim.particles.x, sim.particles.y)
+                sim.update_cells()
                 rows = {f: [sim.t] + [v for m in ms for v in m.sample(sim)]
                         for f, ms in recorders.items()}
                 tb = time.perf_counter()

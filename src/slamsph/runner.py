@@ -148,7 +148,7 @@ def run_case(case, out: str | Path, *, force: bool = False, quiet: bool = False,
     hooks = list(getattr(case, "step_hooks", lambda: [])()) + output_hooks(case)
 
     def sample():
-        sim.cells.build(sim.particles.x, sim.particles.y)
+        sim.update_cells()
         for r in recorders.values():
             r.sample(sim)
 

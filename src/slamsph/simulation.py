@@ -394,6 +394,17 @@ class Simulation:
         for name in names:
             setattr(w, name, _take_into(getattr(w, name), order, scratch))
 
+    def update_cells(self) -> None:
+        """Make the cell list fit for lookups at the current positions (probes, interpolation:
+        particles within the support of a point are in its 3x3 cells). While the neighbour list
+        is valid the cells need no rebuild: every binning since the list's build (which bins too)
+        is of positions within skin/2 of the list's, so within a skin of the current ones, and
+        the cells are of support + skin."""
+        p = self.particles
+        nl = self.neighbours
+        if nl is None or not nl.valid_for(p.x, p.y):
+            self.cells.build(p.x, p.y)
+
     def restore_neighbours(self, x_built: np.ndarray, y_built: np.ndarray) -> None:
         """Rebuild the neighbour list exactly as it was built at positions (x_built, y_built)
         of the real particles, in their current order (a checkpoint's): the particles are only

@@ -156,3 +156,33 @@ def test_the_pair_loops_are_vectorised():
                     pytest.fail(f"{name} is not vectorised")
                 checked += 1
     assert checked == 2
+
+
+def test_probes_may_use_the_cells_of_the_neighbour_list():
+    """While the neighbour list is valid the cells of its build serve lookups at the current
+    positions (``Simulation.update_cells`` skips the binning): with every particle moved by just
+    under half the skin, the same interpolated values as with cells binned now, at points all
+    over the fluid and its surface."""
+    from slamsph.probes import interpolate_fluid
+
+    sim = make_sim(neighbour_skin=0.5)
+    p = sim.particles
+    rng = np.random.default_rng(7)
+    ang = rng.uniform(0.0, 2.0 * np.pi, p.n)
+    step = 0.499 * sim.neighbours.skin
+    p.x += step * np.cos(ang)
+    p.y += step * np.sin(ang)
+    assert sim.neighbours.valid_for(p.x, p.y)
+    fl = p.kind == FLUID
+    gx, gy = np.meshgrid(np.linspace(p.x[fl].min() - 0.1, p.x[fl].max() + 0.1, 60),
+                         np.linspace(p.y[fl].min() - 0.1, p.y[fl].max() + 0.1, 40))
+    px, py = gx.ravel(), gy.ravel()
+    sim.update_cells()
+    kept = sim.cells.cell_of.copy()
+    fill_kept, p_kept = interpolate_fluid(sim, px, py, p.p)
+    sim.cells.build(p.x, p.y)
+    assert np.count_nonzero(sim.cells.cell_of != kept) > 50  # particles changed cells
+    fill_now, p_now = interpolate_fluid(sim, px, py, p.p)
+    assert np.count_nonzero(fill_now > 0.4) > 100  # points in the water
+    assert np.allclose(fill_kept, fill_now, rtol=1e-12, atol=1e-14)
+    assert np.allclose(p_kept, p_now, rtol=1e-12, atol=1e-9, equal_nan=True)

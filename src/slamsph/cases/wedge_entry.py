@@ -388,7 +388,7 @@ class SnapshotWriter:
 
     def write(self, sim, run_dir: Path, t_req: float):
         c = self.case
-        sim.cells.build(sim.particles.x, sim.particles.y)
+        sim.update_cells()
         s = np.linspace(0.0, c.face_length, c.n_face_points)
         right, left = c.faces_now(sim)
         pr = face_pressure(sim, right, s, offset=c.offset)
