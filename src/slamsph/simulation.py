@@ -190,6 +190,7 @@ class Simulation:
         self.step_count = 0
         self.n_real = particles.n  # particles past n_real are mirror ghosts
         self.mirror = mirror
+        self._list_to_restore = None  # (x, y) of a checkpoint's list, built at the next evaluation
         self._lagged = self.scheme.sps_lagged
         self.work = Workspace.allocate(particles.n, lagged=self._lagged,
                                        filtered=self.scheme.filter_pass is not None)
@@ -247,10 +248,15 @@ class Simulation:
         if nl is None:
             self.cells.build(p.x, p.y)
         elif not nl.valid_for(p.x, p.y):
-            self._resort()  # the list's build then reads the positions in memory order
-            p = self.particles
-            self.cells.build(p.x, p.y)
-            nl.build(p.x, p.y, self.cells)
+            built, self._list_to_restore = self._list_to_restore, None
+            if built is not None and built[0].shape[0] == p.n:  # a checkpoint's (with ghosts)
+                self.cells.build(*built)
+                nl.build(*built, self.cells)
+            else:
+                self._resort()  # the list's build then reads the positions in memory order
+                p = self.particles
+                self.cells.build(p.x, p.y)
+                nl.build(p.x, p.y, self.cells)
         t1 = time.perf_counter()
         for run_pass in self._passes:
             run_pass()
@@ -324,19 +330,25 @@ class Simulation:
         old = self.work
         nr = self.n_real
         new = Workspace.allocate(n, lagged=self._lagged, filtered=self.scheme.filter_pass is not None)
-        from .symmetry import ODD_WORK
-
-        odd = set(ODD_WORK) | {"txy"}  # tau_xy changes sign under the mirror x -> -x
         for name in Workspace.CARRIED:
-            a = getattr(old, name)
-            b = getattr(new, name)
-            b[:nr] = a[:nr]
-            b[nr:] = -a[ghost_sources] if name in odd else a[ghost_sources]
+            getattr(new, name)[:nr] = getattr(old, name)[:nr]
         self.work = new
+        self.mirror_work(ghost_sources)
         if self.cells.cell_of.shape[0] != n:
             self.cells = CellList.allocate(self.grid, n)
         if self.neighbours is not None:  # the ghosts changed
             self.neighbours.invalidate()
+
+    def mirror_work(self, ghost_sources: np.ndarray) -> None:
+        """Give the ghosts (particles n_real, n_real + 1, ...) their sources' carried rates,
+        mirrored."""
+        from .symmetry import ODD_WORK
+
+        odd = set(ODD_WORK) | {"txy"}  # tau_xy changes sign under the mirror x -> -x
+        nr = self.n_real
+        for name in Workspace.CARRIED:
+            a = getattr(self.work, name)
+            a[nr:] = -a[ghost_sources] if name in odd else a[ghost_sources]
 
     def step(self) -> float:
         """Advance one time step; returns the dt used."""
@@ -386,7 +398,11 @@ class Simulation:
         order = self.cells.order  # overwritten only by the next binning
         if self.n_real < order.size:
             order = order[order < self.n_real]
-            if order.size < self.particles.n:  # ghosts are rebuilt at the next step
+            if self.mirror is not None:  # the ghosts' sources, by their new indices
+                new_index = np.empty(order.size, np.int64)
+                new_index[order] = np.arange(order.size)
+                self.mirror.renumber(new_index)
+            if order.size < self.particles.n:  # the ghosts keep their places
                 order = np.concatenate([order, np.arange(order.size, self.particles.n)])
         scratch = self._scratch
         self.particles.take(order, scratch)
@@ -407,15 +423,19 @@ class Simulation:
 
     def restore_neighbours(self, x_built: np.ndarray, y_built: np.ndarray) -> None:
         """Rebuild the neighbour list exactly as it was built at positions (x_built, y_built)
-        of the real particles, in their current order (a checkpoint's): the particles are only
-        reordered at the list's builds, so this is the list of the run that wrote it (the same
-        pairs in the same order: a bitwise-identical continuation)."""
+        of the particles (ghosts included), in their current order (a checkpoint's): they are
+        only reordered at the list's builds, so this is the list of the run that wrote it (the
+        same pairs in the same order: a bitwise-identical continuation). With mirror ghosts
+        (not in a checkpoint: rebuilt at the next step, in the saved order of their sources)
+        the list is built at the next evaluation."""
         nl = self.neighbours
-        n = self.n_real
-        if nl is None or x_built.shape[0] != n or self.particles.n != n:
+        if nl is None:
             return
-        self.cells.build(x_built, y_built)
-        nl.build(x_built, y_built, self.cells)
+        self._list_to_restore = (x_built, y_built)
+        if x_built.shape[0] == self.particles.n:
+            self.cells.build(x_built, y_built)
+            nl.build(x_built, y_built, self.cells)
+            self._list_to_restore = None
 
     def check(self) -> None:
         """Retire as OUT the fluid particles that left the domain (by more than 2h) or whose

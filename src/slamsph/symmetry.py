@@ -1,7 +1,9 @@
 """A symmetry (mirror) plane x = x_m: only the half x >= x_m is simulated.
 
-Before every force evaluation the particles within ``band`` (the kernel support) of the plane
-are mirrored into ghost particles appended after the real ones: position x' = 2 x_m - x,
+Before every step the particles within ``band`` (the kernel support) of the plane are
+mirrored into ghost particles appended after the real ones (kept in place, and only given their
+sources' state, while the set of sources is unchanged, so that the stored neighbour list stays
+valid; renumbered when the real particles are reordered), and refreshed after the predictor: position x' = 2 x_m - x,
 velocity u' = -u, the same v, density, pressure, mass and kind (a body particle's ghost keeps
 its body and a mirrored x_ref, so the imposed motion places it on the mirror side). Ghosts take
 part in every sum as neighbours, never in the integration of the real particles (their own
@@ -58,14 +60,28 @@ class MirrorPlane:
         self.sources = np.empty(0, np.int64)
 
     def rebuild(self, sim) -> None:
-        """Drop old ghosts, reflect crossers, choose the new ghost sources and append ghosts."""
+        """Reflect crossers and choose the ghost sources. When they are the ghosts' sources
+        already, the ghosts keep their places (in the order of ``sources``) and are given their
+        sources' state in place: no array changes size, so the neighbour list stays valid.
+        Otherwise the old ghosts are dropped and new ones appended."""
         p = sim.particles
         n_real = sim.n_real
+        _reflect_crossers(p.x, p.u, p.kind, n_real, self.x)
+        src = np.nonzero(p.x[:n_real] < self.x + self.band)[0]
+        if self.sources.size == src.size and np.array_equal(np.sort(self.sources), src):
+            src = self.sources  # the same set: keep the ghosts' order
+            if p.n == n_real + src.size:
+                for name in ARRAY_NAMES:
+                    a = getattr(p, name)
+                    if name == "x":
+                        a[n_real:] = 2.0 * self.x - a[src]
+                    else:
+                        a[n_real:] = -a[src] if name in ODD else a[src]
+                sim.mirror_work(src)
+                return
         if p.n != n_real:
             for name in ARRAY_NAMES:
                 setattr(p, name, np.ascontiguousarray(getattr(p, name)[:n_real]))
-        _reflect_crossers(p.x, p.u, p.kind, n_real, self.x)
-        src = np.nonzero(p.x[:n_real] < self.x + self.band)[0]
         self.sources = src
         for name in ARRAY_NAMES:
             a = getattr(p, name)
@@ -76,6 +92,10 @@ class MirrorPlane:
                 ghost = 2.0 * self.x - a[src]
             setattr(p, name, np.concatenate([a, ghost]))
         sim.resize(n_real + src.size, ghost_sources=src)
+
+    def renumber(self, new_index: np.ndarray) -> None:
+        """The real particles were reordered: particle i is now new_index[i]."""
+        self.sources = new_index[self.sources]
 
     def refresh(self, sim) -> None:
         """Copy the current state of the sources into their ghosts."""

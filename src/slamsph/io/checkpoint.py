@@ -6,9 +6,11 @@ A checkpoint is one ``.npz`` file (numpy's zip of arrays, no pickles) holding
   of the sums matters for a bitwise-identical continuation),
 * the integrator's carried workspace arrays (``Workspace.CARRIED``: the rates of the last
   evaluation that the next predictor step uses),
-* the positions at which the neighbour list was last built (``nl_x_built``, ``nl_y_built``; CPU
-  runs): the list is rebuilt from them as it was (``Simulation.restore_neighbours``); a
-  checkpoint without them (older, or CUDA) rebuilds it at the next evaluation,
+* the positions at which the neighbour list was last built (``nl_x_built``, ``nl_y_built``, of
+  the real particles and any mirror ghosts; CPU runs) and the ghosts' sources in the ghosts'
+  order (``mirror_sources``): the list is rebuilt from them as it was
+  (``Simulation.restore_neighbours``); a checkpoint without them (older, or CUDA) rebuilds it at
+  the next evaluation,
 * the Simulation's ``t``, ``step_count``, ``dt`` and ``dt_floor`` as float64/int64 scalars,
 * a JSON document ``meta``: the resolved configuration text, the schedules' next times, the
   number of rows of each CSV, the state of the step hooks (frame writer), the format version.
@@ -67,9 +69,11 @@ def save_checkpoint(path: str | Path, sim, *, meta: dict) -> int:
     arrays = {f"p_{name}": getattr(sim.particles, name)[:n] for name in ARRAY_NAMES}
     arrays.update({f"w_{name}": getattr(sim.work, name)[:n] for name in CARRIED})
     nl = sim.neighbours
-    if nl is not None and nl.fresh:
-        arrays["nl_x_built"] = nl.x_built[:n]
-        arrays["nl_y_built"] = nl.y_built[:n]
+    if nl is not None and nl.fresh:  # all the list's particles, mirror ghosts included
+        arrays["nl_x_built"] = nl.x_built
+        arrays["nl_y_built"] = nl.y_built
+    if sim.mirror is not None:  # the ghosts' order
+        arrays["mirror_sources"] = sim.mirror.sources
     arrays["t"] = np.float64(sim.t)
     arrays["step_count"] = np.int64(sim.step_count)
     arrays["dt"] = np.float64(sim.dt)
@@ -101,7 +105,7 @@ def load_checkpoint(path: str | Path) -> Checkpoint:
                               f"this slamsph reads version {FORMAT_VERSION}")
     particles = Particles(**{n: np.ascontiguousarray(data[f"p_{n}"]) for n in ARRAY_NAMES})
     carried = {n: np.ascontiguousarray(data[f"w_{n}"]) for n in CARRIED}
-    for k in ("nl_x_built", "nl_y_built"):  # optional (see the module's docstring)
+    for k in ("nl_x_built", "nl_y_built", "mirror_sources"):  # optional (see the module's docstring)
         if k in data:
             carried[k] = np.ascontiguousarray(data[k])
     return Checkpoint(particles, carried, float(data["t"]), int(data["step_count"]),
@@ -122,6 +126,8 @@ def restore(sim, ckpt: Checkpoint) -> None:
     sim.dt = ckpt.dt
     sim.dt_floor = ckpt.dt_floor
     sim.bodies.restore_state(ckpt.meta.get("bodies"), sim.particles, sim.t)
+    if "mirror_sources" in ckpt.carried and sim.mirror is not None:
+        sim.mirror.sources = ckpt.carried["mirror_sources"].copy()
     if "nl_x_built" in ckpt.carried:
         sim.restore_neighbours(ckpt.carried["nl_x_built"], ckpt.carried["nl_y_built"])
 
