@@ -79,8 +79,9 @@ class SchemeConfig:
                     or 'fourtakas' (the same without its hydrostatic part, Fourtakas et al. 2019)
     delta           delta-SPH coefficient (dimensionless), >= 0
     cfl             Courant number of the variable time step (Monaghan & Kos 1999), in (0, 1]
-    resort_every    steps between reorderings of the particle arrays by cell (integer >= 1); on
-                    the CPU the arrays are also reordered at every rebuild of the neighbour list
+    resort_every    steps between reorderings of the particle arrays by cell (integer >= 1), on
+                    the CUDA backend; on the CPU they are reordered at every build of the
+                    neighbour list instead (about every 8-12 steps in a dam break)
     neighbour_skin  skin of the stored neighbour (Verlet) list as a fraction of h, in [0, 2]:
                     the CPU passes reuse a list of the pairs within the support + skin until a
                     particle has moved by half the skin (0: rebuilt at every evaluation). It

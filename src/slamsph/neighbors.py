@@ -95,7 +95,8 @@ def row_range(cell_start, c, dyc, ncx):
 @njit(inline="always", cache=True)
 def chunk_capacity(lo, hi, cell_of, cell_start, ncx):
     """The largest number of candidates (particles in the 3x3 cells around its own) of the
-    particles lo..hi-1: the size of a neighbour buffer that serves all of them."""
+    particles lo..hi-1: the size of a neighbour buffer that serves all of them (the compacted
+    traversal of ``benchmarks/bare_loop.py``, the solver's passes of session 5)."""
     cap = 0
     for i in range(lo, hi):
         total = 0

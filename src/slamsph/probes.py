@@ -32,7 +32,8 @@ from .state import FLUID
 
 
 def interpolate_fluid(sim, px: np.ndarray, py: np.ndarray, field: np.ndarray):
-    """(fill fraction, Shepard value) of ``field`` at the points, from the last cell list."""
+    """(fill fraction, Shepard value) of ``field`` at the points, from the last cell list
+    (``Simulation.update_cells`` makes it fit for the current positions)."""
     px = np.ascontiguousarray(px, dtype=np.float64)
     py = np.ascontiguousarray(py, dtype=np.float64)
     kern = sim.scheme.kernel
