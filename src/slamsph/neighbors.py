@@ -230,16 +230,8 @@ class VerletList:
         return max_displacement2(x, y, self.x_built, self.y_built) <= 0.25 * self.skin * self.skin
 
     def invalidate(self) -> None:
-        """The particles were reordered or added: rebuild before the next use. The positions
-        of the last build are kept (``displacement`` still reads them)."""
+        """The particles were reordered or added: rebuild before the next use."""
         self.fresh = False
-
-    def displacement(self, x: np.ndarray, y: np.ndarray, n: int) -> float:
-        """The largest distance (m) any of the first n particles moved since the last build
-        (inf before the first build, or when the build had fewer particles)."""
-        if self.x_built.shape[0] < n:
-            return math.inf
-        return math.sqrt(max_displacement2(x[:n], y[:n], self.x_built[:n], self.y_built[:n]))
 
     def build(self, x: np.ndarray, y: np.ndarray, cells: CellList) -> None:
         """Rebuild from a cell list built at x, y (cells of side >= ``radius``). Faster when

@@ -73,10 +73,7 @@ class MirrorPlane:
             if p.n == n_real + src.size:
                 for name in ARRAY_NAMES:
                     a = getattr(p, name)
-                    if name == "x":
-                        a[n_real:] = 2.0 * self.x - a[src]
-                    else:
-                        a[n_real:] = -a[src] if name in ODD else a[src]
+                    a[n_real:] = self._ghost_values(name, a, src)
                 sim.mirror_work(src)
                 return
         if p.n != n_real:
@@ -85,13 +82,14 @@ class MirrorPlane:
         self.sources = src
         for name in ARRAY_NAMES:
             a = getattr(p, name)
-            ghost = a[src].copy()
-            if name in ODD:
-                ghost = -ghost
-            if name == "x":
-                ghost = 2.0 * self.x - a[src]
-            setattr(p, name, np.concatenate([a, ghost]))
+            setattr(p, name, np.concatenate([a, self._ghost_values(name, a, src)]))
         sim.resize(n_real + src.size, ghost_sources=src)
+
+    def _ghost_values(self, name: str, a: np.ndarray, src: np.ndarray) -> np.ndarray:
+        """The ghosts' values of particle array ``name`` (a) from their sources."""
+        if name == "x":
+            return 2.0 * self.x - a[src]
+        return -a[src] if name in ODD else a[src]
 
     def renumber(self, new_index: np.ndarray) -> None:
         """The real particles were reordered: particle i is now new_index[i]."""

@@ -163,7 +163,6 @@ def test_the_verlet_list_goes_stale_at_half_the_skin():
     y3 = y2.copy()
     y3[17] = y[17]
     assert not nl.valid_for(x3, y3)
-    assert nl.displacement(x3, y3, x.size) > 0.5 * skin
     nl.invalidate()
     assert not nl.valid_for(x, y)
     nl.build(x, y, cl)
