@@ -67,14 +67,10 @@ def make_pass(reach):
                     r2 = dx * dx + dy * dy
                     if r2 >= support2 or r2 < 1e-12 * h * h:
                         continue
-                    r = math.sqrt(r2)
-                    fw = cubic_dwdr(r, h) / r
-                    gx = fw * dx
-                    gy = fw * dy
-                    d += m[j] * ((ui - u[j]) * gx + (vi - v[j]) * gy)
-                    s = m[j] * (pri + p[j] / (rho[j] * rho[j]))
-                    axi -= s * gx
-                    ayi -= s * gy
+                    dd, fx, fy = pair_terms(j, dx, dy, ui, vi, pri, u, v, rho, p, m, h)
+                    d += dd
+                    axi += fx
+                    ayi += fy
             drho[i] = d
             ax[i] = axi
             ay[i] = ayi
@@ -129,17 +125,22 @@ def pair_sums(i, nbr, lo, hi, x, y, u, v, rho, p, m, h):
     ayi = 0.0
     for t in range(lo, hi):
         j = nbr[t]
-        dx = xi - x[j]
-        dy = yi - y[j]
-        r = math.sqrt(dx * dx + dy * dy)
-        fw = cubic_dwdr(r, h) / r
-        gx = fw * dx
-        gy = fw * dy
-        d += m[j] * ((ui - u[j]) * gx + (vi - v[j]) * gy)
-        s = m[j] * (pri + p[j] / (rho[j] * rho[j]))
-        axi -= s * gx
-        ayi -= s * gy
+        dd, fx, fy = pair_terms(j, xi - x[j], yi - y[j], ui, vi, pri, u, v, rho, p, m, h)
+        d += dd
+        axi += fx
+        ayi += fy
     return d, axi, ayi
+
+
+@njit(inline="always")
+def pair_terms(j, dx, dy, ui, vi, pri, u, v, rho, p, m, h):
+    """One pair's continuity and pressure-gradient shares (every traversal sums these)."""
+    r = math.sqrt(dx * dx + dy * dy)
+    fw = cubic_dwdr(r, h) / r
+    gx = fw * dx
+    gy = fw * dy
+    s = m[j] * (pri + p[j] / (rho[j] * rho[j]))
+    return m[j] * ((ui - u[j]) * gx + (vi - v[j]) * gy), -s * gx, -s * gy
 
 
 def setup(n_target: int, dx: float = 0.0028, seed: int = 0):
