@@ -49,22 +49,15 @@ def no_diffusion(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm):
 
 
 @njit(inline="always", cache=True)
-def _diffusion_flux(i, j, rho, m, dx, dy, ir2e, gx, gy, prm, rho_h):
-    """2 delta h c0 (m_j / rho_j) (rho_i - rho_j - rho_h) (r_ij . grad_i W_ij) / (|r_ij|^2 + eta^2):
-    the density-diffusion pair term of Molteni & Colagrossi (rho_h = 0) and Fourtakas et al."""
-    return (
-        2.0 * prm.delta * prm.h * prm.c0 * (m[j] / rho[j]) * (rho[i] - rho[j] - rho_h)
-        * (dx * gx + dy * gy) * ir2e
-    )
-
-
-@njit(inline="always", cache=True)
 def molteni_diffusion(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm):
     """delta-SPH density diffusion (Molteni & Colagrossi 2009, Eq. 9), fluid pairs only;
     ir2e = 1/(|r_ij|^2 + eta^2)."""
     if kind[j] != FLUID:
         return 0.0
-    return _diffusion_flux(i, j, rho, m, dx, dy, ir2e, gx, gy, prm, 0.0)
+    return (
+        2.0 * prm.delta * prm.h * prm.c0 * (m[j] / rho[j]) * (rho[i] - rho[j])
+        * (dx * gx + dy * gy) * ir2e
+    )
 
 
 #: the largest |x| (see the module docstring) for which the series form of the term is used
@@ -100,8 +93,11 @@ def fourtakas_diffusion(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm):
     pairs only; dy = y_i - y_j, so rho0 g (y_j - y_i) = rho0 gy dy with gy = -g. The hydrostatic
     density ratio by its series: valid where x_max <= SERIES_LIMIT (the scheme checks)."""
     rho_h = prm.rho0 * hydrostatic_ratio_series(prm.rho0 * prm.gy * dy * prm.inv_b, prm.inv_gamma)
-    flux = _diffusion_flux(i, j, rho, m, dx, dy, ir2e, gx, gy, prm, rho_h)
-    return flux if kind[j] == FLUID else 0.0
+    fluid = kind[j] == FLUID
+    return (
+        2.0 * prm.delta * prm.h * prm.c0 * (m[j] / rho[j]) * (rho[i] - rho[j] - rho_h)
+        * (dx * gx + dy * gy) * ir2e
+    ) if fluid else 0.0
 
 
 @njit(inline="always", cache=True)
@@ -110,4 +106,7 @@ def fourtakas_diffusion_exact(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm):
     if kind[j] != FLUID:
         return 0.0
     rho_h = prm.rho0 * hydrostatic_ratio_exact(prm.rho0 * prm.gy * dy * prm.inv_b, prm.inv_gamma)
-    return _diffusion_flux(i, j, rho, m, dx, dy, ir2e, gx, gy, prm, rho_h)
+    return (
+        2.0 * prm.delta * prm.h * prm.c0 * (m[j] / rho[j]) * (rho[i] - rho[j] - rho_h)
+        * (dx * gx + dy * gy) * ir2e
+    )
