@@ -57,6 +57,7 @@ class CellList:
     cell_start: np.ndarray  # (ncells + 1,) int32
     order: np.ndarray  # (n,) int32 particle indices sorted by cell
     counts: np.ndarray  # (ncells,) int32 scratch
+    identity: bool | None = None  # whether order is the identity (None: not known yet)
 
     @staticmethod
     def allocate(grid: CellGrid, n: int) -> "CellList":
@@ -77,6 +78,14 @@ class CellList:
             x, y, g.xmin, g.ymin, 1.0 / g.cell_size, g.ncx, g.ncy,
             self.cell_of, self.cell_start, self.order, self.counts,
         )
+        self.identity = None
+
+    def in_order(self) -> bool:
+        """Whether the particles are in the cells' order (order[k] == k, as just after a
+        re-sort): then a cell's particles are contiguous in memory (checked once per build)."""
+        if self.identity is None:
+            self.identity = bool(is_identity(self.order))
+        return self.identity
 
 
 @njit(inline="always", cache=True)
@@ -192,6 +201,11 @@ def neighbor_pairs(x: np.ndarray, y: np.ndarray, radius: float, grid: CellGrid) 
     return pairs
 
 
+#: capacity of a (re)allocated neighbour index over the pairs counted: the count changes a little
+#: from build to build (a build that needs more allocates again)
+INDEX_SLACK = 1.05
+
+
 @dataclass
 class VerletList:
     """The neighbours j != i of every particle i closer than ``radius`` (support + skin) when
@@ -204,7 +218,7 @@ class VerletList:
     radius: float
     skin: float
     tiny: float  # pairs closer than this are left out (the particle itself)
-    start: np.ndarray  # (n + 1,) int64
+    start: np.ndarray  # (n + 1,) int32 (int64 past 2^31 - 1 pairs)
     index: np.ndarray  # (capacity,) uint32, capacity >= start[-1]
     x_built: np.ndarray  # (n,) positions at the build
     y_built: np.ndarray
@@ -216,7 +230,7 @@ class VerletList:
         """An empty list (invalid until built) for pairs closer than support + skin (m)."""
         if skin < 0:
             raise ValueError(f"skin must be >= 0, got {skin}")
-        return VerletList(support + skin, skin, tiny, np.zeros(n + 1, np.int64),
+        return VerletList(support + skin, skin, tiny, np.zeros(n + 1, np.int32),
                           np.empty(0, np.uint32), np.full(n, np.inf), np.full(n, np.inf))
 
     @property
@@ -240,17 +254,21 @@ class VerletList:
         if cells.grid.cell_size < self.radius:
             raise ValueError(f"cells of {cells.grid.cell_size} m are smaller than the list's radius {self.radius} m")
         if self.n != n:
-            self.start = np.zeros(n + 1, np.int64)
+            self.start = np.zeros(n + 1, self.start.dtype)
             self.x_built = np.empty(n)
             self.y_built = np.empty(n)
         radius2 = self.radius * self.radius
         tiny2 = self.tiny * self.tiny
         args = (x, y, cells.cell_of, cells.cell_start, cells.order, cells.grid.ncx, radius2, tiny2,
-                is_identity(cells.order))
+                cells.in_order())
         count_within(*args, self.start)
         total = row_starts(self.start)
+        if total > np.iinfo(self.start.dtype).max:  # row offsets past int32: count again in int64
+            self.start = np.zeros(n + 1, np.int64)
+            count_within(*args, self.start)
+            total = row_starts(self.start)
         if self.index.shape[0] < total:  # grow with slack: the count changes a little per build
-            self.index = np.empty(int(total * 1.1) + 64, np.uint32)
+            self.index = np.empty(int(total * INDEX_SLACK) + 64, np.uint32)
         fill_within(*args, self.start, self.index)
         self.x_built[:] = x
         self.y_built[:] = y
@@ -310,10 +328,13 @@ def count_within(x, y, cell_of, cell_start, order, ncx, radius2, tiny2, direct, 
 
 @njit(cache=True)
 def row_starts(start):
-    """Counts start[1:] -> row offsets (cumulative sum in place); returns the total."""
+    """Counts start[1:] -> row offsets (cumulative sum in place); returns the total, summed in
+    int64 (so that an int32 ``start`` that overflows is detected: the total is then > 2^31 - 1)."""
+    total = np.int64(start[0])
     for i in range(1, start.shape[0]):
-        start[i] += start[i - 1]
-    return start[start.shape[0] - 1]
+        total += start[i]
+        start[i] = total
+    return total
 
 
 @njit(parallel=True, cache=True)

@@ -17,7 +17,7 @@ from .neighbors import CellGrid, CellList, VerletList
 from .physics.eos import tait_b
 from .physics.timestep import step_from_maxima, time_step
 from .scheme import build_scheme
-from .state import FLUID, OUT, Particles
+from .state import FLUID, OUT, Particles, take_into
 
 
 class InstabilityError(RuntimeError):
@@ -132,16 +132,6 @@ def _retire(x, y, u, v, rho, p, kind, n, xmin, xmax, ymin, ymax, rho_lo, rho_hi,
     return left, dense, first, xf, yf, rf
 
 
-def _take_into(a: np.ndarray, order: np.ndarray, scratch: dict) -> np.ndarray:
-    """a[order] written into the spare array of a's dtype (made once); a becomes the spare."""
-    buf = scratch.get(a.dtype)
-    if buf is None or buf.shape != a.shape:
-        buf = np.empty_like(a)
-    np.take(a, order, out=buf, mode="clip")  # 'clip': unbuffered (order is a permutation)
-    scratch[a.dtype] = a
-    return buf
-
-
 class Simulation:
     """Particles advanced by a scheme and an integrator.
 
@@ -194,7 +184,7 @@ class Simulation:
         self._lagged = self.scheme.sps_lagged
         self.work = Workspace.allocate(particles.n, lagged=self._lagged,
                                        filtered=self.scheme.filter_pass is not None)
-        self._scratch = {}  # dtype -> spare array of the particle count, for the re-sort
+        self._scratch = {}  # the spare array of the re-sort (state.take_into)
         xmin, xmax, ymin, ymax = domain
         margin = 4 * self.h
         support = self.scheme.kernel.support * self.h
@@ -383,8 +373,8 @@ class Simulation:
 
     def _resort(self) -> None:
         """Reorder particles (and the workspace) by cell for memory locality. Without
-        ghosts this allocates nothing: each array is gathered into a spare array of its dtype,
-        which then takes its place (the old array becomes the spare).
+        ghosts this allocates nothing: each array is gathered through one spare array
+        (``state.take_into``).
 
         With a neighbour list (CPU) this runs at every build of the list, which can come in the
         middle of a step (at the evaluation), so every workspace array is reordered, the
@@ -408,7 +398,7 @@ class Simulation:
         self.particles.take(order, scratch)
         w = self.work
         for name in names:
-            setattr(w, name, _take_into(getattr(w, name), order, scratch))
+            setattr(w, name, take_into(getattr(w, name), order, scratch))
 
     def update_cells(self) -> None:
         """Make the cell list fit for lookups at the current positions (probes, interpolation:

@@ -63,23 +63,39 @@ class Particles:
         return Particles(**{name: getattr(self, name).copy() for name in ARRAY_NAMES})
 
     def take(self, order: np.ndarray, scratch: dict | None = None) -> None:
-        """Reorder every array by the permutation ``order``. With ``scratch`` (dtype -> spare
-        array, kept by the caller) nothing is allocated after the first call: each array is
-        gathered into the spare of its dtype, which replaces it and the old one becomes the spare."""
+        """Reorder every array by the permutation ``order``. With ``scratch`` (a dict kept by
+        the caller, holding one spare float64 array) nothing is allocated after the first call
+        (see ``take_into``)."""
         for name in ARRAY_NAMES:
             a = getattr(self, name)
             if scratch is None:
                 setattr(self, name, np.ascontiguousarray(a[order]))
-                continue
-            buf = scratch.get(a.dtype)
-            if buf is None or buf.shape != a.shape:
-                buf = np.empty_like(a)
-            np.take(a, order, out=buf, mode="clip")
-            scratch[a.dtype] = a
-            setattr(self, name, buf)
+            else:
+                setattr(self, name, take_into(a, order, scratch))
 
     def as_dict(self) -> dict[str, np.ndarray]:
         return {name: getattr(self, name) for name in ARRAY_NAMES}
+
+
+def take_into(a: np.ndarray, order: np.ndarray, scratch: dict) -> np.ndarray:
+    """a[order] with one spare array of 8 bytes per particle (``scratch['spare']``, made once)
+    for every dtype: a float64 array is gathered into the spare, which takes its place (a
+    becomes the spare); a narrower one (int8, int32, int64) is gathered into a view of the
+    spare's bytes and copied back into a. (One spare per dtype would cost 13 B/particle more.)"""
+    spare = scratch.get("spare")
+    if spare is None or spare.shape[0] != a.shape[0]:
+        spare = np.empty(a.shape[0])
+    if a.dtype == spare.dtype:
+        np.take(a, order, out=spare, mode="clip")  # 'clip': unbuffered (order is a permutation)
+        scratch["spare"] = a
+        return spare
+    if a.itemsize > spare.itemsize:
+        raise TypeError(f"cannot reorder an array of {a.dtype} through a float64 spare")
+    scratch["spare"] = spare
+    tmp = spare.view(np.uint8)[: a.nbytes].view(a.dtype)
+    np.take(a, order, out=tmp, mode="clip")
+    a[:] = tmp
+    return a
 
 
 def make_particles(

@@ -167,3 +167,46 @@ def test_the_verlet_list_goes_stale_at_half_the_skin():
     assert not nl.valid_for(x, y)
     nl.build(x, y, cl)
     assert nl.valid_for(x, y) and not nl.valid_for(x[:-1], y[:-1])
+
+
+def test_the_verlet_list_counts_again_in_int64_when_its_row_offsets_overflow():
+    """The row offsets are int32 (4 B/particle); past their range the build counts again in
+    int64. Shown with int8 offsets, whose range 400 close particles exceed."""
+    from slamsph.neighbors import VerletList
+
+    rng = np.random.default_rng(5)
+    x = rng.uniform(0, 0.3, 400)
+    y = rng.uniform(0, 0.3, 400)
+    grid = CellGrid.covering(0, 0.3, 0, 0.3, 0.1)
+    cl = CellList.allocate(grid, x.size)
+    cl.build(x, y)
+    nl = VerletList.allocate(x.size, support=0.08, skin=0.02, tiny=1e-15)
+    assert nl.start.dtype == np.int32
+    nl.start = nl.start.astype(np.int8)
+    nl.build(x, y, cl)
+    assert nl.start.dtype == np.int64 and nl.start[-1] > 127
+    got = [(i, int(j)) for i in range(x.size) for j in nl.index[nl.start[i]:nl.start[i + 1]]]
+    assert len(got) == len(set(got)) and set(got) == brute(x, y, 0.1)
+
+
+def test_particles_are_reordered_through_one_spare_array():
+    """``Particles.take`` with a scratch dict gives a[order] for every array, whatever its dtype,
+    and keeps one spare float64 array (8 B/particle) for all of them."""
+    from slamsph.state import ARRAY_NAMES, make_particles
+
+    rng = np.random.default_rng(2)
+    n = 57
+    p = make_particles(rng.uniform(0, 1, n), rng.uniform(0, 1, n), rho=np.full(n, 1000.0),
+                       m=rng.uniform(1, 2, n), kind=rng.integers(0, 3, n))
+    p.pid[:] = rng.permutation(n)
+    before = {k: getattr(p, k).copy() for k in ARRAY_NAMES}
+    scratch = {}
+    for _ in range(3):  # the float64 arrays swap with the spare, the others copy back
+        order = rng.permutation(n)
+        p.take(order, scratch)
+        for k in ARRAY_NAMES:
+            before[k] = before[k][order]
+            assert getattr(p, k).dtype == before[k].dtype
+            assert np.array_equal(getattr(p, k), before[k]), k
+        assert list(scratch) == ["spare"] and scratch["spare"].shape == (n,)
+        assert scratch["spare"].dtype == np.float64
