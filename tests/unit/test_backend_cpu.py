@@ -94,7 +94,7 @@ def test_thread_count_does_not_change_the_answers():
 def test_lagged_sps_stays_close_to_the_two_pass_scheme():
     """The lagged stress is one step old; over 100 steps of a dam break the velocities differ
     by a small fraction of the flow speed (measured: ~1e-6 relative; bound 1e-3)."""
-    a = make_sim()
+    a = make_sim(sps_gradient="current")
     b = make_sim(sps_gradient="lagged")
     assert len(a._passes) == 2 and len(b._passes) == 1
     for _ in range(100):
@@ -143,7 +143,7 @@ def test_the_pair_loops_are_vectorised():
     vectorise (a power, a float max, a ZeroDivisionError check), a 1.4x loss (issue 6)."""
     import re
 
-    sim = make_sim()
+    sim = make_sim(sps_gradient="current")  # both passes (the default, lagged, has one)
     sim.step()
     checked = 0
     for loop in (sim.scheme.rates, sim.scheme.sps_pass):
@@ -162,7 +162,8 @@ def test_probes_may_use_the_cells_of_the_neighbour_list():
     """While the neighbour list is valid the cells of its build serve lookups at the current
     positions (``Simulation.update_cells`` skips the binning): with every particle moved by just
     under half the skin, the same interpolated values as with cells binned now, at points all
-    over the fluid and its surface."""
+    over the fluid and its surface. (The first interpolation scans the cells' particles
+    contiguously, the second through ``order``: the two loops agree.)"""
     from slamsph.probes import interpolate_fluid
 
     sim = make_sim(neighbour_skin=0.5)
@@ -179,9 +180,11 @@ def test_probes_may_use_the_cells_of_the_neighbour_list():
     px, py = gx.ravel(), gy.ravel()
     sim.update_cells()
     kept = sim.cells.cell_of.copy()
+    assert sim.cells.in_order()  # the list's cells: the contiguous (vectorised) interpolation
     fill_kept, p_kept = interpolate_fluid(sim, px, py, p.p)
     sim.cells.build(p.x, p.y)
     assert np.count_nonzero(sim.cells.cell_of != kept) > 50  # particles changed cells
+    assert not sim.cells.in_order()  # ... and order: the interpolation through it
     fill_now, p_now = interpolate_fluid(sim, px, py, p.p)
     assert np.count_nonzero(fill_now > 0.4) > 100  # points in the water
     assert np.allclose(fill_kept, fill_now, rtol=1e-12, atol=1e-14)

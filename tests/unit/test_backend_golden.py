@@ -25,10 +25,12 @@ GOLDEN = Path(__file__).parent / "data" / "backend_golden.npz"
 STEPS = 50
 FIELDS = ("x", "y", "u", "v", "rho", "p")
 
+CURRENT_SPS = SchemeConfig.seed(sps_gradient="current")
 CASES = {
     # the seed's scheme: cubic, laminar + SPS, XSPH, MLS filter (applied at step 30) (the
-    # package default until the default density treatment became Fourtakas diffusion)
-    "dam-default": lambda: DamBreak.from_preset("marin", dx=0.02, scheme=SchemeConfig.seed()),
+    # package default until the default density treatment became Fourtakas diffusion), with
+    # the SPS stress of the same state (the default until the lagged stress became it)
+    "dam-default": lambda: DamBreak.from_preset("marin", dx=0.02, scheme=CURRENT_SPS),
     # the other terms: Wendland, artificial viscosity, delta-SPH, Shepard filter, no SPS/XSPH
     "dam-options": lambda: DamBreak.from_preset(
         "marin", dx=0.02,
@@ -36,7 +38,7 @@ CASES = {
                             xsph_eps=0.0, diffusion="molteni", density_filter="shepard",
                             filter_every=20, resort_every=7)),
     # a moving body (force measurement) and a mirror plane with ghosts
-    "wedge-half": lambda: WedgeEntry(dx=0.01, symmetric=True, gap=0.002, scheme=SchemeConfig.seed()),
+    "wedge-half": lambda: WedgeEntry(dx=0.01, symmetric=True, gap=0.002, scheme=CURRENT_SPS),
 }
 
 

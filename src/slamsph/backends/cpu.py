@@ -407,11 +407,29 @@ def make_interpolation_loop(w_fn, support):
 
     For each point k: ``vsum[k] = sum_j V_j W_kj`` (the fluid's kernel fill fraction, ~1 inside
     the fluid, ~0.5 at a free surface, 0 when dry) and ``fsum[k] = sum_j V_j f_j W_kj``; the
-    Shepard-normalised value is fsum / vsum (Shepard 1968). V_j = m_j / rho_j."""
+    Shepard-normalised value is fsum / vsum (Shepard 1968). V_j = m_j / rho_j.
+
+    ``direct``: the particles are in the cells' order (``cells.order`` the identity, as after
+    every build of the neighbour list), so a cell row's candidates are contiguous and summed
+    with no test per candidate (non-fluid ones masked; the kernel is zero beyond its support),
+    which LLVM vectorises; otherwise through ``order``, skipping the non-fluid and the distant."""
+
+    @njit(fastmath=PAIR_FASTMATH, error_model="numpy")
+    def contiguous_sums(pxk, pyk, lo, hi, x, y, f, m, rho, kind, h):
+        a = 0.0
+        b = 0.0
+        for j in range(lo, hi):
+            dx = pxk - x[j]
+            dy = pyk - y[j]
+            wv = w_fn(math.sqrt(dx * dx + dy * dy), h) * m[j] / rho[j]
+            fluid = kind[j] == FLUID
+            a += wv if fluid else 0.0
+            b += wv * f[j] if fluid else 0.0
+        return a, b
 
     @njit(parallel=True, cache=False)
     def interpolate(px, py, x, y, f, m, rho, kind, cell_start, order, grid_x0, grid_y0,
-                    inv_cell, ncx, ncy, h, vsum, fsum):
+                    inv_cell, ncx, ncy, h, direct, vsum, fsum):
         support2 = (support * h) ** 2
         for k in prange(px.shape[0]):
             cx = int(math.floor((px[k] - grid_x0) * inv_cell))
@@ -423,6 +441,11 @@ def make_interpolation_loop(w_fn, support):
             b = 0.0
             for dyc in range(-1, 2):
                 start, stop = row_range(cell_start, c, dyc, ncx)
+                if direct:
+                    da, db = contiguous_sums(px[k], py[k], start, stop, x, y, f, m, rho, kind, h)
+                    a += da
+                    b += db
+                    continue
                 for kk in range(start, stop):
                     j = order[kk]
                     if kind[j] != FLUID:
