@@ -34,8 +34,9 @@ WENDLAND_SUPPORT = 2.0
 
 @njit(inline="always", cache=True)
 def cubic_w(r, h):
-    """Cubic spline W(r, h), 2D (Monaghan & Lattanzio 1985; seed Eq. 4)."""
-    q = r / h
+    """Cubic spline W(r, h), 2D (Monaghan & Lattanzio 1985; seed Eq. 4). (q = r * (1/h): in a
+    pair loop the same q as ``cubic_fw``'s, computed once, and no division per pair.)"""
+    q = r * (1.0 / h)
     alpha = 10.0 / (7.0 * math.pi * h * h)
     if q < 1.0:
         return alpha * (1.0 - 1.5 * q * q + 0.75 * q * q * q)
@@ -76,7 +77,7 @@ def cubic_fw(r, h):
 @njit(inline="always", cache=True)
 def wendland_w(r, h):
     """Wendland C2 W(r, h), 2D, alpha_D = 7/(4 pi h^2) (Wendland 1995; Crespo et al. 2015 Eq. 5)."""
-    q = r / h
+    q = r * (1.0 / h)
     if q >= 2.0:
         return 0.0
     alpha = 7.0 / (4.0 * math.pi * h * h)

@@ -57,7 +57,6 @@ class CellList:
     cell_start: np.ndarray  # (ncells + 1,) int32
     order: np.ndarray  # (n,) int32 particle indices sorted by cell
     counts: np.ndarray  # (ncells,) int32 scratch
-    identity: bool | None = None  # whether order is the identity (None: not known yet)
 
     @staticmethod
     def allocate(grid: CellGrid, n: int) -> "CellList":
@@ -78,14 +77,6 @@ class CellList:
             x, y, g.xmin, g.ymin, 1.0 / g.cell_size, g.ncx, g.ncy,
             self.cell_of, self.cell_start, self.order, self.counts,
         )
-        self.identity = None
-
-    def in_order(self) -> bool:
-        """Whether the particles are in the cells' order (order[k] == k, as just after a
-        re-sort): then a cell's particles are contiguous in memory (checked once per build)."""
-        if self.identity is None:
-            self.identity = bool(is_identity(self.order))
-        return self.identity
 
 
 @njit(inline="always", cache=True)
@@ -260,7 +251,7 @@ class VerletList:
         radius2 = self.radius * self.radius
         tiny2 = self.tiny * self.tiny
         args = (x, y, cells.cell_of, cells.cell_start, cells.order, cells.grid.ncx, radius2, tiny2,
-                cells.in_order())
+                is_identity(cells.order))
         count_within(*args, self.start)
         total = row_starts(self.start)
         if total > np.iinfo(self.start.dtype).max:  # row offsets past int32: count again in int64

@@ -42,7 +42,7 @@ def interpolate_fluid(sim, px: np.ndarray, py: np.ndarray, field: np.ndarray):
     vsum = np.zeros(px.size)
     fsum = np.zeros(px.size)
     loop(px, py, p.x, p.y, field, p.m, p.rho, p.kind, c.cell_start, c.order, g.xmin, g.ymin,
-         1.0 / g.cell_size, g.ncx, g.ncy, sim.h, c.in_order(), vsum, fsum)
+         1.0 / g.cell_size, g.ncx, g.ncy, sim.h, vsum, fsum)
     with np.errstate(invalid="ignore", divide="ignore"):
         value = np.where(vsum > 0.0, fsum / np.where(vsum > 0, vsum, 1.0), np.nan)
     return vsum, value

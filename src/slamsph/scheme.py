@@ -111,18 +111,24 @@ def hydrostatic_x_max(config: SchemeConfig, *, dx: float, c0: float) -> float:
 
 
 def diffusion_term(config: SchemeConfig, *, dx: float | None = None, c0: float | None = None):
-    """The njit density-diffusion term: Fourtakas's in its series form where the run's
-    x_max <= continuity.SERIES_LIMIT (known only with dx and c0), else with the power."""
-    if (config.diffusion == "fourtakas" and dx is not None and c0 is not None
-            and hydrostatic_x_max(config, dx=dx, c0=c0) <= continuity.SERIES_LIMIT):
-        return continuity.fourtakas_diffusion
+    """The njit density-diffusion term: Fourtakas's in a series form where the run's x_max
+    (known only with dx and c0) allows it: to x^4 within continuity.SHORT_SERIES_LIMIT, to x^8
+    within continuity.SERIES_LIMIT, else with the power."""
+    if config.diffusion == "fourtakas" and dx is not None and c0 is not None:
+        x_max = hydrostatic_x_max(config, dx=dx, c0=c0)
+        if x_max <= continuity.SHORT_SERIES_LIMIT:
+            return continuity.fourtakas_diffusion_short
+        if x_max <= continuity.SERIES_LIMIT:
+            return continuity.fourtakas_diffusion
     return DIFFUSION_TERMS[config.diffusion]
 
 
 @lru_cache(maxsize=None)
-def build_scheme(config: SchemeConfig, *, dx: float | None = None, c0: float | None = None) -> Scheme:
+def build_scheme(config: SchemeConfig, *, dx: float | None = None, c0: float | None = None,
+                 bodies: bool = True) -> Scheme:
     """The compiled loops of ``config``; with the run's dx and c0 a term may take a cheaper exact
-    form (see ``diffusion_term``)."""
+    form (see ``diffusion_term``); ``bodies`` False (a run without body particles) leaves the
+    body-force share out of the rates pass."""
     config.validate()
     kernel = get_kernel(config.kernel)
     sps = turbulence.sps_term if config.sps else turbulence.no_sps
@@ -136,6 +142,7 @@ def build_scheme(config: SchemeConfig, *, dx: float | None = None, c0: float | N
         VISCOSITY_TERMS[config.viscosity], sps, diffusion_term(config, dx=dx, c0=c0),
         xsph.xsph_term if config.xsph_eps > 0 else xsph.no_xsph,
         turbulence.velocity_gradient_term if lagged else None,
+        bodies,
     )
     sps_pass = backend.make_sps_loop(kernel.fw, kernel.support) if config.sps and not lagged else None
     filt = (

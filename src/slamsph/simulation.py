@@ -17,7 +17,7 @@ from .neighbors import CellGrid, CellList, VerletList
 from .physics.eos import tait_b
 from .physics.timestep import step_from_maxima, time_step
 from .scheme import build_scheme
-from .state import FLUID, OUT, Particles, take_into
+from .state import BODY, FLUID, OUT, Particles, take_into
 
 
 class InstabilityError(RuntimeError):
@@ -160,7 +160,8 @@ class Simulation:
     ):
         self.particles = particles
         self.config = scheme_config.validate()
-        self.scheme = build_scheme(scheme_config, dx=dx, c0=c0)
+        self.scheme = build_scheme(scheme_config, dx=dx, c0=c0,
+                                   bodies=bool(np.any(particles.kind == BODY)))
         self.dx = dx
         self.c0 = c0
         self.h = scheme_config.h_factor * dx

@@ -162,8 +162,7 @@ def test_probes_may_use_the_cells_of_the_neighbour_list():
     """While the neighbour list is valid the cells of its build serve lookups at the current
     positions (``Simulation.update_cells`` skips the binning): with every particle moved by just
     under half the skin, the same interpolated values as with cells binned now, at points all
-    over the fluid and its surface. (The first interpolation scans the cells' particles
-    contiguously, the second through ``order``: the two loops agree.)"""
+    over the fluid and its surface."""
     from slamsph.probes import interpolate_fluid
 
     sim = make_sim(neighbour_skin=0.5)
@@ -180,11 +179,9 @@ def test_probes_may_use_the_cells_of_the_neighbour_list():
     px, py = gx.ravel(), gy.ravel()
     sim.update_cells()
     kept = sim.cells.cell_of.copy()
-    assert sim.cells.in_order()  # the list's cells: the contiguous (vectorised) interpolation
     fill_kept, p_kept = interpolate_fluid(sim, px, py, p.p)
     sim.cells.build(p.x, p.y)
     assert np.count_nonzero(sim.cells.cell_of != kept) > 50  # particles changed cells
-    assert not sim.cells.in_order()  # ... and order: the interpolation through it
     fill_now, p_now = interpolate_fluid(sim, px, py, p.p)
     assert np.count_nonzero(fill_now > 0.4) > 100  # points in the water
     assert np.allclose(fill_kept, fill_now, rtol=1e-12, atol=1e-14)

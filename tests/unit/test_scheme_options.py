@@ -62,9 +62,23 @@ def test_hydrostatic_density_ratio_series_matches_the_power(a):
         assert abs(hydrostatic_ratio_series(0.5, a) / np.expm1(a * np.log1p(0.5)) - 1.0) > 1e-6
 
 
+@pytest.mark.parametrize("a", [1 / 7, 1 / 3, 1.0])
+def test_the_short_series_matches_the_power_within_its_limit(a):
+    """The series to x^4, used where x_max <= SHORT_SERIES_LIMIT = 2e-3, within its 3.2e-12
+    bound there (against expm1(a log1p(x))), and not beyond (at 0.05 its error is ~1e-6)."""
+    from slamsph.physics.continuity import SHORT_SERIES_LIMIT, hydrostatic_ratio_series_short
+
+    lim = np.log10(SHORT_SERIES_LIMIT)
+    x = np.concatenate([-np.logspace(-9, lim, 60), np.logspace(-9, lim, 60)])
+    got = np.array([hydrostatic_ratio_series_short(v, a) for v in x])
+    np.testing.assert_allclose(got, np.expm1(a * np.log1p(x)), rtol=3.2e-12, atol=0)
+    if a < 1.0:
+        assert abs(hydrostatic_ratio_series_short(0.05, a) / np.expm1(a * np.log1p(0.05)) - 1.0) > 1e-8
+
+
 def test_the_scheme_uses_the_series_only_within_its_limit():
-    """x_max = gamma g 2h / c0^2: the series form where it is <= 0.05, the power beyond, and the
-    power when dx and c0 are not given."""
+    """x_max = gamma g 2h / c0^2: the short series where it is <= 2e-3, the long one where it
+    is <= 0.05, the power beyond, and the power when dx and c0 are not given."""
     from slamsph.physics import continuity
     from slamsph.scheme import diffusion_term, hydrostatic_x_max
 
@@ -72,6 +86,9 @@ def test_the_scheme_uses_the_series_only_within_its_limit():
     dx = 0.01
     assert hydrostatic_x_max(cfg, dx=dx, c0=20.0) == pytest.approx(7 * 9.81 * 2 * 1.3 * dx / 400.0)
     assert diffusion_term(cfg, dx=dx, c0=20.0) is continuity.fourtakas_diffusion
+    c0_short = (7 * 9.81 * 2 * 1.3 * dx / continuity.SHORT_SERIES_LIMIT) ** 0.5  # 29.9 m/s
+    assert diffusion_term(cfg, dx=dx, c0=1.01 * c0_short) is continuity.fourtakas_diffusion_short
+    assert diffusion_term(cfg, dx=dx, c0=0.99 * c0_short) is continuity.fourtakas_diffusion
     c0_limit = (7 * 9.81 * 2 * 1.3 * dx / continuity.SERIES_LIMIT) ** 0.5  # 1.89 m/s
     assert diffusion_term(cfg, dx=dx, c0=0.9 * c0_limit) is continuity.fourtakas_diffusion_exact
     assert diffusion_term(cfg) is continuity.fourtakas_diffusion_exact

@@ -55,7 +55,7 @@ PAIR_FASTMATH = {"reassoc", "nsz", "contract", "arcp", "nnan"}
 
 
 @lru_cache(maxsize=None)
-def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradient):
+def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradient, bodies=True):
     """One fused neighbour pass: density rate, acceleration, XSPH velocity and signal speed.
 
     drho_i  continuity (seed Eq. 7) + density diffusion (if chosen), all particles
@@ -64,7 +64,8 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
     vsig    max_j |h v_ij . r_ij / (r_ij^2 + eta^2)| for the time step (Monaghan & Kos 1999)
     fbx, fby  the part of a fluid particle's acceleration due to BODY neighbours (pressure,
             viscosity, SPS); the force on the bodies is -sum_i m_i (fbx_i, fby_i), exactly the
-            reaction of the antisymmetric pair forces.
+            reaction of the antisymmetric pair forces. Summed only with ``bodies`` (a run
+            with body particles); without, they are zero (a select and two sums less per pair).
     nxx, nxy, nyy  with ``gradient`` = the velocity-gradient term (lagged SPS): the SPS stress
             tau/rho^2 from this pass's velocity gradient, read by the *next* pass (the stress
             read now is txx, txy, tyy); with the no-op term they are not written.
@@ -145,9 +146,10 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
             fy = vy + ty - s * gy
             axi += fx
             ayi += fy
-            on_body = kind[j] == BODY
-            bx += fx if on_body else 0.0
-            by += fy if on_body else 0.0
+            if bodies:
+                on_body = kind[j] == BODY
+                bx += fx if on_body else 0.0
+                by += fy if on_body else 0.0
             wx, wy = xsph(i, j, rho, m, kind, du, dv, w_fn(r, h))
             xsu += wx
             xsv += wy
@@ -407,29 +409,11 @@ def make_interpolation_loop(w_fn, support):
 
     For each point k: ``vsum[k] = sum_j V_j W_kj`` (the fluid's kernel fill fraction, ~1 inside
     the fluid, ~0.5 at a free surface, 0 when dry) and ``fsum[k] = sum_j V_j f_j W_kj``; the
-    Shepard-normalised value is fsum / vsum (Shepard 1968). V_j = m_j / rho_j.
-
-    ``direct``: the particles are in the cells' order (``cells.order`` the identity, as after
-    every build of the neighbour list), so a cell row's candidates are contiguous and summed
-    with no test per candidate (non-fluid ones masked; the kernel is zero beyond its support),
-    which LLVM vectorises; otherwise through ``order``, skipping the non-fluid and the distant."""
-
-    @njit(fastmath=PAIR_FASTMATH, error_model="numpy")
-    def contiguous_sums(pxk, pyk, lo, hi, x, y, f, m, rho, kind, h):
-        a = 0.0
-        b = 0.0
-        for j in range(lo, hi):
-            dx = pxk - x[j]
-            dy = pyk - y[j]
-            wv = w_fn(math.sqrt(dx * dx + dy * dy), h) * m[j] / rho[j]
-            fluid = kind[j] == FLUID
-            a += wv if fluid else 0.0
-            b += wv * f[j] if fluid else 0.0
-        return a, b
+    Shepard-normalised value is fsum / vsum (Shepard 1968). V_j = m_j / rho_j."""
 
     @njit(parallel=True, cache=False)
     def interpolate(px, py, x, y, f, m, rho, kind, cell_start, order, grid_x0, grid_y0,
-                    inv_cell, ncx, ncy, h, direct, vsum, fsum):
+                    inv_cell, ncx, ncy, h, vsum, fsum):
         support2 = (support * h) ** 2
         for k in prange(px.shape[0]):
             cx = int(math.floor((px[k] - grid_x0) * inv_cell))
@@ -441,11 +425,6 @@ def make_interpolation_loop(w_fn, support):
             b = 0.0
             for dyc in range(-1, 2):
                 start, stop = row_range(cell_start, c, dyc, ncx)
-                if direct:
-                    da, db = contiguous_sums(px[k], py[k], start, stop, x, y, f, m, rho, kind, h)
-                    a += da
-                    b += db
-                    continue
                 for kk in range(start, stop):
                     j = order[kk]
                     if kind[j] != FLUID:

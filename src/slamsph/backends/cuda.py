@@ -75,8 +75,9 @@ def _launch(kernel, n, *args):
 
 
 @lru_cache(maxsize=None)
-def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradient):
-    """GPU version of ``slamsph.backends.cpu.make_rates_loop`` (same arguments, same outputs)."""
+def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradient, bodies=True):
+    """GPU version of ``slamsph.backends.cpu.make_rates_loop`` (same arguments, same outputs;
+    ``bodies`` is accepted and ignored: the body-force share is always summed here)."""
     lagged = gradient is not None
     fw_d = device(fw_fn)
     w_d = device(w_fn)

@@ -26,8 +26,9 @@ x = rho0 g (y_j - y_i) / B = gamma g dy / c0^2 is bounded by x_max = gamma g sup
 ``fourtakas_diffusion``: (1 + x)^(1/gamma) - 1 as its binomial series to x^8 (relative error
 < 5e-12 for |x| <= 0.05 and 1/gamma in (0, 1]), a polynomial, so the pair loop stays
 vectorisable (a power per pair costs 15-20% of the scalar force pass, and far more in the
-vectorised one, where LLVM evaluates it for every lane); beyond it ``fourtakas_diffusion_exact``,
-with the power.
+vectorised one, where LLVM evaluates it for every lane); where x_max <= SHORT_SERIES_LIMIT =
+2e-3 (the usual case), ``fourtakas_diffusion_short``, the series to x^4 (relative error
+< |x|^4 / 5 <= 3.2e-12); beyond 0.05 ``fourtakas_diffusion_exact``, with the power.
 """
 
 from __future__ import annotations
@@ -49,30 +50,51 @@ def no_diffusion(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm):
 
 
 @njit(inline="always", cache=True)
+def diffusion_flux(prm, volume_j, drho, dx, dy, ir2e, gx, gy):
+    """2 delta h c0 V_j drho (r_ij . grad_i W_ij) / (|r_ij|^2 + eta^2), V_j = m_j / rho_j: the
+    pair flux of the Molteni (drho = rho_i - rho_j) and Fourtakas (drho less the hydrostatic
+    part) terms. Scalar arguments only (the CUDA backend compiles the terms for the device, and
+    there a helper taking arrays fails)."""
+    return 2.0 * prm.delta * prm.h * prm.c0 * volume_j * drho * (dx * gx + dy * gy) * ir2e
+
+
+@njit(inline="always", cache=True)
 def molteni_diffusion(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm):
     """delta-SPH density diffusion (Molteni & Colagrossi 2009, Eq. 9), fluid pairs only;
     ir2e = 1/(|r_ij|^2 + eta^2)."""
     if kind[j] != FLUID:
         return 0.0
-    return (
-        2.0 * prm.delta * prm.h * prm.c0 * (m[j] / rho[j]) * (rho[i] - rho[j])
-        * (dx * gx + dy * gy) * ir2e
-    )
+    return diffusion_flux(prm, m[j] / rho[j], rho[i] - rho[j], dx, dy, ir2e, gx, gy)
 
 
-#: the largest |x| (see the module docstring) for which the series form of the term is used
+#: the largest |x| (see the module docstring) for which the series forms of the term are used
 SERIES_LIMIT = 0.05
+SHORT_SERIES_LIMIT = 2e-3
+
+
+@njit(inline="always", cache=True)
+def binomial_series(x, a, degree):
+    """(1 + x)^a - 1 by its binomial series to x^degree, in Horner form:
+    a x (1 + (a-1)/2 x (1 + (a-2)/3 x (... (1 + (a-degree+1)/degree x)))). The first omitted
+    term, |C(a, degree+1) x^(degree+1)| <= a |x|^(degree+1) / (degree+1) for a in (0, 1], bounds
+    the relative error by |x|^degree / (degree + 1). (``degree`` is a constant at every call, so
+    the loop is unrolled and the pair loop stays vectorisable.)"""
+    acc = 1.0
+    for k in range(degree, 1, -1):
+        acc = 1.0 + (a - (k - 1)) / k * x * acc
+    return a * x * acc
 
 
 @njit(inline="always", cache=True)
 def hydrostatic_ratio_series(x, a):
-    """(1 + x)^a - 1 by its binomial series to x^8, in Horner form:
-    a x (1 + (a-1)/2 x (1 + (a-2)/3 x (... (1 + (a-7)/8 x)))). For |x| <= 0.05 and a in (0, 1]
-    the first omitted term, |C(a, 9) x^9| <= a |x|^9 / 9, bounds the relative error by 5e-12."""
-    acc = 1.0
-    for k in range(8, 1, -1):
-        acc = 1.0 + (a - (k - 1)) / k * x * acc
-    return a * x * acc
+    """(1 + x)^a - 1 to x^8: relative error <= 5e-12 for |x| <= SERIES_LIMIT = 0.05."""
+    return binomial_series(x, a, 8)
+
+
+@njit(inline="always", cache=True)
+def hydrostatic_ratio_series_short(x, a):
+    """(1 + x)^a - 1 to x^4: relative error <= 3.2e-12 for |x| <= SHORT_SERIES_LIMIT = 2e-3."""
+    return binomial_series(x, a, 4)
 
 
 @njit(inline="always", cache=True)
@@ -93,11 +115,17 @@ def fourtakas_diffusion(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm):
     pairs only; dy = y_i - y_j, so rho0 g (y_j - y_i) = rho0 gy dy with gy = -g. The hydrostatic
     density ratio by its series: valid where x_max <= SERIES_LIMIT (the scheme checks)."""
     rho_h = prm.rho0 * hydrostatic_ratio_series(prm.rho0 * prm.gy * dy * prm.inv_b, prm.inv_gamma)
-    fluid = kind[j] == FLUID
-    return (
-        2.0 * prm.delta * prm.h * prm.c0 * (m[j] / rho[j]) * (rho[i] - rho[j] - rho_h)
-        * (dx * gx + dy * gy) * ir2e
-    ) if fluid else 0.0
+    flux = diffusion_flux(prm, m[j] / rho[j], rho[i] - rho[j] - rho_h, dx, dy, ir2e, gx, gy)
+    return flux if kind[j] == FLUID else 0.0
+
+
+@njit(inline="always", cache=True)
+def fourtakas_diffusion_short(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm):
+    """``fourtakas_diffusion`` with the series to x^4: valid where x_max <= SHORT_SERIES_LIMIT
+    (the scheme checks)."""
+    rho_h = prm.rho0 * hydrostatic_ratio_series_short(prm.rho0 * prm.gy * dy * prm.inv_b, prm.inv_gamma)
+    flux = diffusion_flux(prm, m[j] / rho[j], rho[i] - rho[j] - rho_h, dx, dy, ir2e, gx, gy)
+    return flux if kind[j] == FLUID else 0.0
 
 
 @njit(inline="always", cache=True)
@@ -106,7 +134,4 @@ def fourtakas_diffusion_exact(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm):
     if kind[j] != FLUID:
         return 0.0
     rho_h = prm.rho0 * hydrostatic_ratio_exact(prm.rho0 * prm.gy * dy * prm.inv_b, prm.inv_gamma)
-    return (
-        2.0 * prm.delta * prm.h * prm.c0 * (m[j] / rho[j]) * (rho[i] - rho[j] - rho_h)
-        * (dx * gx + dy * gy) * ir2e
-    )
+    return diffusion_flux(prm, m[j] / rho[j], rho[i] - rho[j] - rho_h, dx, dy, ir2e, gx, gy)
