@@ -211,7 +211,7 @@ def _add_bench(sub):
     p.add_argument("--dx", type=float, help="override the particle spacing (m)")
     p.add_argument("--threads", type=int, help="numba threads (default: all cores)")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                   help="override a field, e.g. --set scheme.sps_gradient=lagged")
+                   help="override a field, e.g. --set scheme.sps_gradient=current")
     p.add_argument("--probe-every", type=int, default=1,
                    help="sample the case's measurements every N steps (default 1, as a run)")
     p.add_argument("--backend", choices=["cpu", "cuda"], help="force backend (default: the scheme's, cpu)")
