@@ -7,7 +7,8 @@ case after 3 steps, 1 thread, CPU time (best of 3 x 5 passes).
 Session 6, two runs: all 37.9 / 30.9 ms, bare 23.4 / 18.8; without viscosity 36.7 / 29.7, SPS
 34.8 / 30.1, Fourtakas 32.6 / 36.5, XSPH 39.1 / 35.7. The host's noise (several ms between runs,
 even in CPU time) is of the size of one term: only the bare-vs-all gap (~12-15 ms, the physics
-beyond continuity and pressure) is firm."""
+beyond continuity and pressure) is firm. Session 7: the default is the lagged stress, so its
+velocity-gradient sums are in every variant here, and no body-force share (no bodies)."""
 import time
 
 import numba
@@ -26,6 +27,9 @@ sim = Simulation(s.particles, case.scheme, dx=case.dx, c0=c0, domain=s.domain, b
 for _ in range(3):
     sim.step()
 k = sim.scheme.kernel
+# the default's velocity-gradient sums (the lagged SPS stress) and no body-force share (no bodies)
+gradient = turbulence.velocity_gradient_term if sim.scheme.sps_lagged else None
+bodies = False
 full = dict(viscosity=momentum.laminar_viscosity, sps=turbulence.sps_term,
             diffusion=diffusion_term(case.scheme, dx=case.dx, c0=c0), xsph=xsph.xsph_term)
 none = dict(viscosity=momentum.no_viscosity, sps=turbulence.no_sps,
@@ -36,7 +40,8 @@ for t in full:
     variants["only " + t] = {**none, t: full[t]}
 p, w, nl = sim.particles, sim.work, sim.neighbours
 for name, v in variants.items():
-    f = cpu.make_rates_loop(k.fw, k.w, k.support, v["viscosity"], v["sps"], v["diffusion"], v["xsph"], None)
+    f = cpu.make_rates_loop(k.fw, k.w, k.support, v["viscosity"], v["sps"], v["diffusion"], v["xsph"],
+                            gradient, bodies)
     args = (p.x, p.y, p.u, p.v, p.rho, w.pr, p.m, p.kind, w.txx, w.txy, w.tyy, nl.start, nl.index,
             sim.params, w.drho, w.ax, w.ay, w.xu, w.xv, w.vsig, w.fbx, w.fby, w.nxx, w.nxy, w.nyy)
     f(*args)  # compile

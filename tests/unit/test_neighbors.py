@@ -39,13 +39,19 @@ def test_particles_outside_the_grid_are_clamped_and_still_found():
     assert neighbor_pairs(x, y, 0.1, grid) == brute(x, y, 0.1)
 
 
-def test_counting_sort_is_a_permutation_grouped_by_cell():
-    rng = np.random.default_rng(3)
-    x = rng.uniform(0, 1, 500)
-    y = rng.uniform(0, 1, 500)
-    grid = CellGrid.covering(0, 1, 0, 1, 0.07)
-    cl = CellList.allocate(grid, x.size)
+def random_cells(seed, n, extent, cell):
+    """n particles uniform in [0, extent]^2 and their cell list (cells of side ``cell``)."""
+    rng = np.random.default_rng(seed)
+    x = rng.uniform(0, extent, n)
+    y = rng.uniform(0, extent, n)
+    cl = CellList.allocate(CellGrid.covering(0, extent, 0, extent, cell), n)
     cl.build(x, y)
+    return x, y, cl
+
+
+def test_counting_sort_is_a_permutation_grouped_by_cell():
+    x, y, cl = random_cells(3, 500, 1.0, 0.07)
+    grid = cl.grid
     assert sorted(cl.order.tolist()) == list(range(500))
     cells = cl.cell_of[cl.order]
     assert np.all(np.diff(cells) >= 0)
@@ -174,12 +180,7 @@ def test_the_verlet_list_counts_again_in_int64_when_its_row_offsets_overflow():
     int64. Shown with int8 offsets, whose range 400 close particles exceed."""
     from slamsph.neighbors import VerletList
 
-    rng = np.random.default_rng(5)
-    x = rng.uniform(0, 0.3, 400)
-    y = rng.uniform(0, 0.3, 400)
-    grid = CellGrid.covering(0, 0.3, 0, 0.3, 0.1)
-    cl = CellList.allocate(grid, x.size)
-    cl.build(x, y)
+    x, y, cl = random_cells(5, 400, 0.3, 0.1)
     nl = VerletList.allocate(x.size, support=0.08, skin=0.02, tiny=1e-15)
     assert nl.start.dtype == np.int32
     nl.start = nl.start.astype(np.int8)
