@@ -78,7 +78,9 @@ class SchemeConfig:
                     (about 1.3x slower). The seed study does not say which it used. The two
                     differ by ~1e-6 of the flow speed over 100 dam-break steps; in the
                     validation runs (wedges of 30 and 45 deg at dx = 1.6 and 3.2 mm, Martin &
-                    Moyce at a/40 and a/80) no metric moved by more than 0.5 percentage points
+                    Moyce at a/40 and a/80) the time-averaged errors moved by at most 0.44
+                    percentage points, single-time and noise figures by up to 1.0
+                    (benchmarks/results/sps_lagged_vs_current_validation.json)
     density_filter  'mls' (Colagrossi & Landrini 2003), 'shepard' or 'none', every filter_every steps
     filter_every    steps between density filter passes (integer >= 1)
     diffusion       'none', 'molteni' (delta-SPH, Molteni & Colagrossi 2009, coefficient delta)
