@@ -241,13 +241,11 @@ class Simulation:
         elif not nl.valid_for(p.x, p.y):
             built, self._list_to_restore = self._list_to_restore, None
             if built is not None and built[0].shape[0] == p.n:  # a checkpoint's (with ghosts)
-                self.cells.build(*built)
-                nl.build(*built, self.cells)
+                self._build_neighbours(*built)
             else:
                 self._resort()  # the list's build then reads the positions in memory order
                 p = self.particles
-                self.cells.build(p.x, p.y)
-                nl.build(p.x, p.y, self.cells)
+                self._build_neighbours(p.x, p.y)
         t1 = time.perf_counter()
         for run_pass in self._passes:
             run_pass()
@@ -424,9 +422,13 @@ class Simulation:
             return
         self._list_to_restore = (x_built, y_built)
         if x_built.shape[0] == self.particles.n:
-            self.cells.build(x_built, y_built)
-            nl.build(x_built, y_built, self.cells)
+            self._build_neighbours(x_built, y_built)
             self._list_to_restore = None
+
+    def _build_neighbours(self, x: np.ndarray, y: np.ndarray) -> None:
+        """Bin the particles at positions x, y and build the neighbour list from those cells."""
+        self.cells.build(x, y)
+        self.neighbours.build(x, y, self.cells)
 
     def check(self) -> None:
         """Retire as OUT the fluid particles that left the domain (by more than 2h) or whose
