@@ -32,8 +32,10 @@ state) are in ``slamsph.backends.cpu_update``.
 from __future__ import annotations
 
 import math
+from contextlib import contextmanager
 from functools import lru_cache
 
+import llvmlite.binding as llvm
 import numpy as np
 from numba import njit, prange
 
@@ -52,6 +54,41 @@ CHUNK = 64
 #: body-force share, then keep NaN semantics); the loops test no value for NaN, so a NaN still
 #: propagates through the arithmetic to the run's checks (``Simulation.check``)
 PAIR_FASTMATH = {"reassoc", "nsz", "contract", "arcp", "nnan"}
+#: LLVM's interleave count for the vectorised pair loops (vector iterations per loop
+#: iteration). Left to itself LLVM picks 4 for the rates loop on AVX2 (16 pairs an iteration):
+#: its 12 sums then need 48 vector accumulators, and the loop spills to the stack (on the
+#: 2-core AMD Zen 3 of session 8: 337 vmovupd in the loop, 665 of its 1236 instructions touch
+#: memory). With 1: the dam-break rates pass 18.0-18.6 ms on 2 threads against 22.4-24.5
+#: (interleaved in one process, ``benchmarks/interleave.py``)
+PAIR_INTERLEAVE = 1
+
+
+@contextmanager
+def vector_interleave(count: int):
+    """LLVM's loop vectoriser with the interleave count ``count`` (its option
+    -force-vector-interleave, process-wide) while the block runs; then back to 0, LLVM's
+    default (its cost model chooses). Numba compiles under a global lock, so only the code
+    compiled in the block is affected."""
+    llvm.set_option("slamsph", f"-force-vector-interleave={int(count)}")
+    try:
+        yield
+    finally:
+        llvm.set_option("slamsph", "-force-vector-interleave=0")
+
+
+def compiled_with_interleave(dispatcher, count: int = PAIR_INTERLEAVE):
+    """``dispatcher`` (a numba njit function), made to compile every signature (and the njit
+    functions it calls that are compiled with it) with the interleave count ``count``: numba
+    has no per-function setting, so its ``compile`` method, which a call with new argument
+    types goes through, is wrapped for this one object."""
+    compile_signature = dispatcher.compile
+
+    def compile_with_interleave(sig):
+        with vector_interleave(count):
+            return compile_signature(sig)
+
+    dispatcher.compile = compile_with_interleave
+    return dispatcher
 
 
 @lru_cache(maxsize=None)
@@ -195,7 +232,7 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
                     nxy[i] = sb * irho
                     nyy[i] = sc * irho
 
-    return rates
+    return compiled_with_interleave(rates)
 
 
 @lru_cache(maxsize=None)
@@ -247,7 +284,7 @@ def make_sps_loop(fw_fn, support):
                 txy[i] = b * irho
                 tyy[i] = cc * irho
 
-    return sps_pass
+    return compiled_with_interleave(sps_pass)
 
 
 @lru_cache(maxsize=None)
