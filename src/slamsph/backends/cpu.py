@@ -21,7 +21,9 @@ terms without a call LLVM cannot vectorise (the Fourtakas term's power: ``physic
 Dam break, default scheme, 1 thread (CPU time): the rates pass 88 ms (scalar, cells) -> 61
 (vectorised, cells, session 5) -> 42 (list); the SPS pass 27 -> 20 ms.
 Per pair the loops compute sqrt(r^2) once, the kernel gradient factor fw = (dW/dr)/r without a
-division where the kernel allows it (``Kernel.fw``), and 1/(r^2 + eta^2) once for all terms;
+division where the kernel allows it (``Kernel.fw``), and 1/(r^2 + eta^2), 1/(rho_i + rho_j) and
+m_j/rho_j once for all terms, from one division (``pair_reciprocals``: the division unit bounds
+the vectorised loop);
 per particle p/rho^2 (``pr``, with the pressure) and tau/rho^2 (with the SPS stress) are stored,
 so the pair terms need no division by rho_j^2. Particles are processed in chunks of ``CHUNK``.
 The wall, filter, shifting and interpolation passes (not in the default scheme, or run rarely)
@@ -91,6 +93,18 @@ def compiled_with_interleave(dispatcher, count: int = PAIR_INTERLEAVE):
     return dispatcher
 
 
+@njit(inline="always", cache=True)
+def pair_reciprocals(r2e, rho_i, rho_j, m_j):
+    """(1/r2e, 1/(rho_i + rho_j), m_j/rho_j) from one division: the reciprocal of their
+    product, times the other two factors (a few ulp of the three divisions). The division
+    unit bounds the vectorised rates loop (one division less: 6-10% of the pass, session 8),
+    and this saves two."""
+    rsum = rho_i + rho_j
+    a = r2e * rsum
+    q = 1.0 / (a * rho_j)
+    return q * rsum * rho_j, q * r2e * rho_j, q * a * m_j
+
+
 @lru_cache(maxsize=None)
 def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradient, bodies=True):
     """One fused neighbour pass: density rate, acceleration, XSPH velocity and signal speed.
@@ -148,6 +162,7 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
         yi = y[i]
         ui = u[i]
         vi = v[i]
+        rhoi = rho[i]
         d = 0.0
         mubits = 0  # max_j mu_ij as its bit pattern (see slamsph.backends.simd)
         axi = 0.0
@@ -171,13 +186,13 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
             gy = fw * dy
             du = ui - u[j]
             dv = vi - v[j]
-            ir2e = 1.0 / (r2 + eta2)
+            ir2e, irs, vj = pair_reciprocals(r2 + eta2, rhoi, rho[j], m[j])
             d += continuity_term(j, m, du, dv, gx, gy)
-            d += diffusion(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm)
+            d += diffusion(i, j, rho, m, kind, dx, dy, ir2e, vj, gx, gy, prm)
             mu = abs(h * (du * dx + dv * dy) * ir2e)
             mubits = max(mubits, as_bits(mu if r2 < support2 else 0.0))
             s = pressure_term(i, j, pr, m)
-            vx, vy = viscosity(i, j, rho, m, dx, dy, ir2e, du, dv, gx, gy, prm)
+            vx, vy = viscosity(i, j, rho, m, dx, dy, ir2e, irs, du, dv, gx, gy, prm)
             tx, ty = sps(i, j, txx, txy, tyy, m, gx, gy)
             fx = vx + tx - s * gx
             fy = vy + ty - s * gy
@@ -187,10 +202,10 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
                 on_body = kind[j] == BODY
                 bx += fx if on_body else 0.0
                 by += fy if on_body else 0.0
-            wx, wy = xsph(i, j, rho, m, kind, du, dv, w_fn(r, h))
+            wx, wy = xsph(i, j, rho, m, kind, du, dv, w_fn(r, h), irs)
             xsu += wx
             xsv += wy
-            a1, a2, a3, a4 = gradient(j, rho, m, du, dv, gx, gy)
+            a1, a2, a3, a4 = gradient(j, vj, du, dv, gx, gy)
             g11 += a1
             g12 += a2
             g21 += a3
@@ -259,7 +274,8 @@ def make_sps_loop(fw_fn, support):
             dx = xi - x[j]
             dy = yi - y[j]
             fw = fw_fn(math.sqrt(dx * dx + dy * dy), h)
-            a1, a2, a3, a4 = velocity_gradient_term(j, rho, m, ui - u[j], vi - v[j], fw * dx, fw * dy)
+            a1, a2, a3, a4 = velocity_gradient_term(j, m[j] / rho[j], ui - u[j], vi - v[j], fw * dx,
+                                                    fw * dy)
             dudx += a1
             dudy += a2
             dvdx += a3

@@ -142,12 +142,14 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
                         mumax = mu
                     continue
                 ir2e = 1.0 / (r2 + eta2)
-                d += diff_d(i, j, rho, m, kind, dx, dy, ir2e, gx, gy, prm)
+                irs = 1.0 / (rho[i] + rho[j])
+                vj = m[j] / rho[j]
+                d += diff_d(i, j, rho, m, kind, dx, dy, ir2e, vj, gx, gy, prm)
                 mu = abs(h * (du * dx + dv * dy) * ir2e)
                 if mu > mumax:
                     mumax = mu
                 s = pres_d(i, j, pr, m)
-                vx, vy = visc_d(i, j, rho, m, dx, dy, ir2e, du, dv, gx, gy, prm)
+                vx, vy = visc_d(i, j, rho, m, dx, dy, ir2e, irs, du, dv, gx, gy, prm)
                 tx, ty = sps_d(i, j, txx, txy, tyy, m, gx, gy)
                 fx = vx + tx - s * gx
                 fy = vy + ty - s * gy
@@ -156,10 +158,10 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
                 if kind[j] == BODY:
                     bx += fx
                     by += fy
-                wx, wy = xsph_d(i, j, rho, m, kind, du, dv, w_d(r, h))
+                wx, wy = xsph_d(i, j, rho, m, kind, du, dv, w_d(r, h), irs)
                 xsu += wx
                 xsv += wy
-                a1, a2, a3, a4 = grad_d(j, rho, m, du, dv, gx, gy)
+                a1, a2, a3, a4 = grad_d(j, vj, du, dv, gx, gy)
                 g11 += a1
                 g12 += a2
                 g21 += a3
@@ -251,7 +253,7 @@ def make_sps_loop(fw_fn, support):
                 if r2 >= support2 or r2 < tiny:
                     continue
                 fw = fw_d(math.sqrt(r2), h)
-                a1, a2, a3, a4 = grad_d(j, rho, m, ui - u[j], vi - v[j], fw * dx, fw * dy)
+                a1, a2, a3, a4 = grad_d(j, m[j] / rho[j], ui - u[j], vi - v[j], fw * dx, fw * dy)
                 dudx += a1
                 dudy += a2
                 dvdx += a3

@@ -17,8 +17,11 @@ Artificial viscosity (Monaghan 1992, Eq. 4.1-4.2), the alternative to laminar + 
 with v_ij = v_i - v_j, r_ij = r_i - r_j, eta^2 = 0.01 h^2. Gravity is added per particle.
 
 Per-particle and per-pair factors are computed once by the loops and passed in: ``pr`` holds
-p/rho^2 of every particle (computed with the pressure), ``ir2e`` = 1/(|r_ij|^2 + eta^2) of the
-pair (shared by the viscosity, the density diffusion and the time step's signal speed).
+p/rho^2 of every particle (computed with the pressure); per pair ``ir2e`` = 1/(|r_ij|^2 + eta^2)
+(shared by the viscosity, the density diffusion and the time step's signal speed), ``irs`` =
+1/(rho_i + rho_j) (the viscosity and XSPH) and ``vj`` = m_j / rho_j (the density diffusion and
+the velocity gradient): the CPU loop gets all three from one division
+(``backends.cpu.pair_reciprocals``).
 """
 
 from __future__ import annotations
@@ -33,23 +36,25 @@ def pressure_term(i, j, pr, m):
 
 
 @njit(inline="always", cache=True)
-def no_viscosity(i, j, rho, m, dx, dy, ir2e, du, dv, gx, gy, prm):
+def no_viscosity(i, j, rho, m, dx, dy, ir2e, irs, du, dv, gx, gy, prm):
     return 0.0, 0.0
 
 
 @njit(inline="always", cache=True)
-def laminar_viscosity(i, j, rho, m, dx, dy, ir2e, du, dv, gx, gy, prm):
-    """Lo & Shao (2002) laminar viscosity: returns its (ax, ay) contribution to particle i."""
-    s = m[j] * 4.0 * prm.nu0 * (dx * gx + dy * gy) * ir2e / (rho[i] + rho[j])
+def laminar_viscosity(i, j, rho, m, dx, dy, ir2e, irs, du, dv, gx, gy, prm):
+    """Lo & Shao (2002) laminar viscosity: returns its (ax, ay) contribution to particle i
+    (irs = 1/(rho_i + rho_j))."""
+    s = m[j] * 4.0 * prm.nu0 * (dx * gx + dy * gy) * ir2e * irs
     return s * du, s * dv
 
 
 @njit(inline="always", cache=True)
-def artificial_viscosity(i, j, rho, m, dx, dy, ir2e, du, dv, gx, gy, prm):
-    """Monaghan (1992) artificial viscosity: returns its (ax, ay) contribution to particle i."""
+def artificial_viscosity(i, j, rho, m, dx, dy, ir2e, irs, du, dv, gx, gy, prm):
+    """Monaghan (1992) artificial viscosity: returns its (ax, ay) contribution to particle i
+    (irs = 1/(rho_i + rho_j), so 1/rho_bar_ij = 2 irs)."""
     vr = du * dx + dv * dy
     if vr >= 0.0:
         return 0.0, 0.0
     mu = prm.h * vr * ir2e
-    pi_ij = -prm.alpha * prm.c0 * mu / (0.5 * (rho[i] + rho[j]))
+    pi_ij = -prm.alpha * prm.c0 * mu * (2.0 * irs)
     return -m[j] * pi_ij * gx, -m[j] * pi_ij * gy

@@ -13,15 +13,16 @@ from ..state import FLUID
 
 
 @njit(inline="always", cache=True)
-def xsph_term(i, j, rho, m, kind, du, dv, w):
-    """(m_j / rho_bar_ij) (v_j - v_i) W_ij for a fluid neighbour j (du = u_i - u_j)."""
+def xsph_term(i, j, rho, m, kind, du, dv, w, irs):
+    """(m_j / rho_bar_ij) (v_j - v_i) W_ij for a fluid neighbour j (du = u_i - u_j;
+    irs = 1/(rho_i + rho_j), so 1/rho_bar_ij = 2 irs)."""
     if kind[j] != FLUID:
         return 0.0, 0.0
-    s = -2.0 * m[j] * w / (rho[i] + rho[j])
+    s = -2.0 * m[j] * w * irs
     return s * du, s * dv
 
 
 @njit(inline="always", cache=True)
-def no_xsph(i, j, rho, m, kind, du, dv, w):
+def no_xsph(i, j, rho, m, kind, du, dv, w, irs):
     """XSPH off (eps = 0): the kernel value w is then unused and compiled away."""
     return 0.0, 0.0
