@@ -54,7 +54,7 @@ def main() -> None:
     def rates(gradient):
         # __wrapped__: a new loop, not the lru_cache's (already compiled) one
         return lambda: cpu.make_rates_loop.__wrapped__(
-            k.fw, k.w, k.support, momentum.laminar_viscosity, turbulence.sps_term, diffusion,
+            k.fw_ir, k.w, k.support, momentum.laminar_viscosity, turbulence.sps_term, diffusion,
             xsph.xsph_term, gradient, False)
 
     inputs = (p.x, p.y, p.u, p.v, p.rho, w.pr, p.m, p.kind, w.txx, w.txy, w.tyy, nl.start, nl.index,

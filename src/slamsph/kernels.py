@@ -75,6 +75,21 @@ def cubic_fw(r, h):
 
 
 @njit(inline="always", cache=True)
+def cubic_fw_ir(r, ir, h):
+    """``cubic_fw`` given ir = 1/r as well (the rates loop has it from its one division per
+    pair, ``backends.cpu.pair_reciprocals``): no division at all."""
+    ih = 1.0 / h
+    q = r * ih
+    alpha = 10.0 / (7.0 * math.pi * h * h)
+    if q < 1.0:
+        return alpha * ih * ih * (-3.0 + 2.25 * q)
+    if q < 2.0:
+        t = 2.0 - q
+        return -alpha * ih * 0.75 * t * t * ir
+    return 0.0
+
+
+@njit(inline="always", cache=True)
 def wendland_w(r, h):
     """Wendland C2 W(r, h), 2D, alpha_D = 7/(4 pi h^2) (Wendland 1995; Crespo et al. 2015 Eq. 5)."""
     q = r * (1.0 / h)
@@ -108,21 +123,30 @@ def wendland_fw(r, h):
     return -5.0 * alpha * ih * ih * t * t * t
 
 
+@njit(inline="always", cache=True)
+def wendland_fw_ir(r, ir, h):
+    """``wendland_fw`` (which needs no 1/r) with the signature of ``cubic_fw_ir``."""
+    return wendland_fw(r, h)
+
+
 @dataclass(frozen=True)
 class Kernel:
-    """A kernel: its name, W, dW/dr (njit functions), support radius in units of h, and
-    fw = (dW/dr)/r (the loops' gradient factor, cheaper than dwdr(r, h) / r)."""
+    """A kernel: its name, W, dW/dr (njit functions), support radius in units of h,
+    fw(r, h) = (dW/dr)/r (the loops' gradient factor, cheaper than dwdr(r, h) / r) and
+    fw_ir(r, ir, h), the same given ir = 1/r (the rates loops)."""
 
     name: str
     w: object
     dwdr: object
     support: float
     fw: object = None
+    fw_ir: object = None
 
 
 KERNELS = {
-    "cubic": Kernel("cubic", cubic_w, cubic_dwdr, CUBIC_SUPPORT, cubic_fw),
-    "wendland": Kernel("wendland", wendland_w, wendland_dwdr, WENDLAND_SUPPORT, wendland_fw),
+    "cubic": Kernel("cubic", cubic_w, cubic_dwdr, CUBIC_SUPPORT, cubic_fw, cubic_fw_ir),
+    "wendland": Kernel("wendland", wendland_w, wendland_dwdr, WENDLAND_SUPPORT, wendland_fw,
+                       wendland_fw_ir),
 }
 
 

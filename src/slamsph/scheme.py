@@ -138,7 +138,7 @@ def build_scheme(config: SchemeConfig, *, dx: float | None = None, c0: float | N
     else:
         backend = cpu
     rates = backend.make_rates_loop(
-        kernel.fw, kernel.w, kernel.support,
+        kernel.fw_ir, kernel.w, kernel.support,
         VISCOSITY_TERMS[config.viscosity], sps, diffusion_term(config, dx=dx, c0=c0),
         xsph.xsph_term if config.xsph_eps > 0 else xsph.no_xsph,
         turbulence.velocity_gradient_term if lagged else None,

@@ -98,3 +98,15 @@ def test_cubic_normalisation_constant_is_the_seed_one():
 def test_unknown_kernel_is_a_clear_error():
     with pytest.raises(ValueError, match="kernel"):
         get_kernel("gaussian")
+
+
+@pytest.mark.parametrize("name", ["cubic", "wendland"])
+def test_gradient_factors_are_dwdr_over_r(name):
+    """fw(r, h) and fw_ir(r, 1/r, h) (the loops' gradient factors) equal dW/dr / r over the
+    support and beyond it, to a few ulp."""
+    k = get_kernel(name)
+    h = 0.013
+    for r in np.linspace(1e-4 * h, 2.2 * h, 401):
+        want = k.dwdr(r, h) / r
+        for got in (k.fw(r, h), k.fw_ir(r, 1.0 / r, h)):
+            assert abs(got - want) <= 1e-13 * abs(k.dwdr(0.5 * h, h) / (0.5 * h))

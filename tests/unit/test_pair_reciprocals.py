@@ -1,5 +1,5 @@
 """The rates loop's per-pair reciprocals from one division (``backends.cpu.pair_reciprocals``)
-against the three divisions they replace."""
+against the four divisions they replace."""
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -12,11 +12,14 @@ from slamsph.backends.cpu import pair_reciprocals
 r2e_values = st.floats(1e-10, 1e-1)
 rho_values = st.floats(500.0, 2000.0)
 mass_values = st.floats(1e-8, 10.0)
+# distances from the loop's floor (1e-12 h) to beyond the support
+r_values = st.floats(1e-16, 1.0)
 
 
 @settings(max_examples=300, deadline=None)
-@given(r2e_values, rho_values, rho_values, mass_values)
-def test_one_division_gives_the_three_within_a_few_ulp(r2e, rho_i, rho_j, m_j):
-    ir2e, irs, vj = pair_reciprocals(r2e, rho_i, rho_j, m_j)
-    for got, want in ((ir2e, 1.0 / r2e), (irs, 1.0 / (rho_i + rho_j)), (vj, m_j / rho_j)):
+@given(r2e_values, rho_values, rho_values, mass_values, r_values)
+def test_one_division_gives_the_four_within_a_few_ulp(r2e, rho_i, rho_j, m_j, r):
+    ir2e, irs, vj, ir = pair_reciprocals(r2e, rho_i, rho_j, m_j, r)
+    for got, want in ((ir2e, 1.0 / r2e), (irs, 1.0 / (rho_i + rho_j)), (vj, m_j / rho_j),
+                      (ir, 1.0 / r)):
         assert abs(got - want) <= 8 * np.finfo(float).eps * abs(want)

@@ -94,20 +94,22 @@ def compiled_with_interleave(dispatcher, count: int = PAIR_INTERLEAVE):
 
 
 @njit(inline="always", cache=True)
-def pair_reciprocals(r2e, rho_i, rho_j, m_j):
-    """(1/r2e, 1/(rho_i + rho_j), m_j/rho_j) from one division: the reciprocal of their
-    product, times the other two factors (a few ulp of the three divisions). The division
-    unit bounds the vectorised rates loop (one division less: 6-10% of the pass, session 8),
-    and this saves two."""
+def pair_reciprocals(r2e, rho_i, rho_j, m_j, r):
+    """(1/r2e, 1/(rho_i + rho_j), m_j/rho_j, 1/r) from one division: the reciprocal of the
+    product of r2e, rho_i + rho_j, rho_j and r, times the other factors (a few ulp of the four
+    divisions; r > 0). The division unit bounds the vectorised rates loop (one division less:
+    6-10% of the pass, session 8), and this saves three."""
     rsum = rho_i + rho_j
     a = r2e * rsum
-    q = 1.0 / (a * rho_j)
-    return q * rsum * rho_j, q * r2e * rho_j, q * a * m_j
+    b = rho_j * r
+    q = 1.0 / (a * b)
+    return q * rsum * b, q * r2e * b, q * a * r * m_j, q * a * rho_j
 
 
 @lru_cache(maxsize=None)
 def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradient, bodies=True):
-    """One fused neighbour pass: density rate, acceleration, XSPH velocity and signal speed.
+    """One fused neighbour pass: density rate, acceleration, XSPH velocity and signal speed
+    (``fw_fn`` the kernel's fw_ir(r, 1/r, h), ``w_fn`` its W).
 
     drho_i  continuity (seed Eq. 7) + density diffusion (if chosen), all particles
     ax, ay  pressure gradient + viscosity + SPS stress + gravity (seed Eq. 9), fluid only
@@ -131,6 +133,7 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
         nbr[lo:hi] (pairs beyond the support have no kernel weight; the signal speed is masked)."""
         h = prm.h
         support2 = (support * h) ** 2
+        tiny = 1e-12 * h  # a floor for r: the list leaves out pairs closer than 1e-6 h
         xi = x[i]
         yi = y[i]
         ui = u[i]
@@ -142,7 +145,8 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
             dx = xi - x[j]
             dy = yi - y[j]
             r2 = dx * dx + dy * dy
-            fw = fw_fn(math.sqrt(r2), h)
+            r = math.sqrt(r2)
+            fw = fw_fn(r, 1.0 / max(r, tiny), h)
             du = ui - u[j]
             dv = vi - v[j]
             d += continuity_term(j, m, du, dv, fw * dx, fw * dy)
@@ -158,6 +162,7 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
         h = prm.h
         eta2 = prm.eta2
         support2 = (support * h) ** 2
+        tiny = 1e-12 * h  # a floor for r: the list leaves out pairs closer than 1e-6 h
         xi = x[i]
         yi = y[i]
         ui = u[i]
@@ -181,12 +186,12 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
             dy = yi - y[j]
             r2 = dx * dx + dy * dy
             r = math.sqrt(r2)
-            fw = fw_fn(r, h)
+            ir2e, irs, vj, ir = pair_reciprocals(r2 + eta2, rhoi, rho[j], m[j], max(r, tiny))
+            fw = fw_fn(r, ir, h)
             gx = fw * dx
             gy = fw * dy
             du = ui - u[j]
             dv = vi - v[j]
-            ir2e, irs, vj = pair_reciprocals(r2 + eta2, rhoi, rho[j], m[j])
             d += continuity_term(j, m, du, dv, gx, gy)
             d += diffusion(i, j, rho, m, kind, dx, dy, ir2e, vj, gx, gy, prm)
             mu = abs(h * (du * dx + dv * dy) * ir2e)

@@ -130,7 +130,7 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
                 if r2 >= support2 or r2 < tiny:
                     continue
                 r = math.sqrt(r2)
-                fw = fw_d(r, h)
+                fw = fw_d(r, 1.0 / r, h)
                 gx = fw * dx
                 gy = fw * dy
                 du = ui - u[j]
