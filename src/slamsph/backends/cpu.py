@@ -177,8 +177,7 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
         bx = 0.0
         by = 0.0
         g11 = 0.0
-        g12 = 0.0
-        g21 = 0.0
+        g12 = 0.0  # du/dy + dv/dx: the stress needs only the gradient's symmetric part
         g22 = 0.0
         for t in range(lo, hi):
             j = nbr[t]
@@ -212,10 +211,9 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
             xsv += wy
             a1, a2, a3, a4 = gradient(j, vj, du, dv, gx, gy)
             g11 += a1
-            g12 += a2
-            g21 += a3
+            g12 += a2 + a3
             g22 += a4
-        return d, from_bits(mubits), axi, ayi, xsu, xsv, bx, by, g11, g12, g21, g22
+        return d, from_bits(mubits), axi, ayi, xsu, xsv, bx, by, g11, g12, g22
 
     @njit(parallel=True, cache=False)
     def rates(x, y, u, v, rho, pr, m, kind, txx, txy, tyy, start, nbr, prm,
@@ -239,14 +237,14 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
                         nyy[i] = 0.0
                     continue
                 (drho[i], vsig[i], axi, ayi, xsu, xsv, fbx[i], fby[i],
-                 g11, g12, g21, g22) = fluid_sums(i, nbr, lo, hi, x, y, u, v, rho, pr, m,
+                 g11, g12, g22) = fluid_sums(i, nbr, lo, hi, x, y, u, v, rho, pr, m,
                                                   kind, txx, txy, tyy, prm)
                 ax[i] = axi + prm.gx
                 ay[i] = ayi + prm.gy
                 xu[i] = prm.eps_xsph * xsu
                 xv[i] = prm.eps_xsph * xsv
                 if lagged:
-                    sa, sb, sc = sps_stress(g11, g12, g21, g22, prm.cs, prm.ci, prm.dl)
+                    sa, sb, sc = sps_stress(g11, g12, 0.0, g22, prm.cs, prm.ci, prm.dl)
                     irho = 1.0 / rho[i]
                     nxx[i] = sa * irho
                     nxy[i] = sb * irho
