@@ -308,12 +308,14 @@ def count_within(x, y, cell_of, cell_start, order, ncx, radius2, tiny2, direct, 
         cnt = 0
         for dyc in range(-1, 2):
             lo, hi = row_range(cell_start, cell_of[i], dyc, ncx)
+            # unsigned candidates (positions and indices are never negative): no wraparound
+            # test per index (see the rates loops in backends.cpu)
             if direct:
-                for k in range(lo, hi):
+                for k in range(np.uint64(lo), np.uint64(hi)):
                     cnt += _within(xi, yi, k, x, y, radius2, tiny2)
             else:
-                for k in range(lo, hi):
-                    cnt += _within(xi, yi, order[k], x, y, radius2, tiny2)
+                for k in range(np.uint64(lo), np.uint64(hi)):
+                    cnt += _within(xi, yi, np.uint64(order[k]), x, y, radius2, tiny2)
         start[i + 1] = cnt
 
 
@@ -339,8 +341,8 @@ def fill_within(x, y, cell_of, cell_start, order, ncx, radius2, tiny2, direct, s
         t = start[i]
         for dyc in range(-1, 2):
             lo, hi = row_range(cell_start, cell_of[i], dyc, ncx)
-            for k in range(lo, hi):
-                j = k if direct else order[k]
+            for k in range(np.uint64(lo), np.uint64(hi)):
+                j = k if direct else np.uint64(order[k])
                 if _within(xi, yi, j, x, y, radius2, tiny2):
                     index[t] = j
                     t += 1

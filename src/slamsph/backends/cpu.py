@@ -23,7 +23,9 @@ Dam break, default scheme, 1 thread (CPU time): the rates pass 88 ms (scalar, ce
 Per pair the loops compute sqrt(r^2) once, the kernel gradient factor fw = (dW/dr)/r without a
 division where the kernel allows it (``Kernel.fw``), and 1/(r^2 + eta^2), 1/(rho_i + rho_j) and
 m_j/rho_j once for all terms, from one division (``pair_reciprocals``: the division unit bounds
-the vectorised loop);
+the vectorised loop); the loops over a row run over unsigned positions, so that numba emits no
+negative-index (wraparound) test per index (24 of the 250 instructions of a vector iteration
+on AVX2 before, session 8);
 per particle p/rho^2 (``pr``, with the pressure) and tau/rho^2 (with the SPS stress) are stored,
 so the pair terms need no division by rho_j^2. Particles are processed in chunks of ``CHUNK``.
 The wall, filter, shifting and interpolation passes (not in the default scheme, or run rarely)
@@ -140,7 +142,7 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
         vi = v[i]
         d = 0.0
         mubits = 0  # max_j mu_ij as its bit pattern (see slamsph.backends.simd)
-        for t in range(lo, hi):
+        for t in range(np.uint64(lo), np.uint64(hi)):  # unsigned: no wraparound test per index
             j = nbr[t]
             dx = xi - x[j]
             dy = yi - y[j]
@@ -179,7 +181,7 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
         g11 = 0.0
         g12 = 0.0  # du/dy + dv/dx: the stress needs only the gradient's symmetric part
         g22 = 0.0
-        for t in range(lo, hi):
+        for t in range(np.uint64(lo), np.uint64(hi)):  # unsigned: no wraparound test per index
             j = nbr[t]
             dx = xi - x[j]
             dy = yi - y[j]
@@ -272,7 +274,7 @@ def make_sps_loop(fw_fn, support):
         dudy = 0.0
         dvdx = 0.0
         dvdy = 0.0
-        for t in range(lo, hi):
+        for t in range(np.uint64(lo), np.uint64(hi)):  # unsigned: no wraparound test per index
             j = nbr[t]
             dx = xi - x[j]
             dy = yi - y[j]
@@ -481,8 +483,8 @@ def make_interpolation_loop(w_fn, support):
             b = 0.0
             for dyc in range(-1, 2):
                 start, stop = row_range(cell_start, c, dyc, ncx)
-                for kk in range(start, stop):
-                    j = order[kk]
+                for kk in range(np.uint64(start), np.uint64(stop)):  # unsigned: no wraparound tests
+                    j = np.uint64(order[kk])
                     if kind[j] != FLUID:
                         continue
                     dx = px[k] - x[j]
