@@ -1,87 +1,90 @@
-"""In-process A/B of the rates and SPS passes: another checkout's loops against this one's,
-on the same arrays (the dam-break bench case after 3 steps), interleaved, so the VM's drift
-between runs (up to 2x here) cancels.
+"""In-process A/B of the rates pass: another checkout's (its whole package: loops, terms,
+kernels, scheme) against this one's, on the same arrays (the dam-break bench case after 3
+steps), interleaved, so the host's drift between runs (up to 2x here) cancels.
 
     git worktree add /tmp/base <commit>
-    python benchmarks/ab_loops.py THREADS --old /tmp/base/src/slamsph/backends/cpu.py [--set NAME=VALUE ...]
+    python benchmarks/ab_loops.py --old-src /tmp/base/src [--rounds 6] [--threads 2 1] [--case dam-break]
 
-Prints the largest relative difference of every output and wall / CPU time per pass.
-Session 5 (3505a1b scalar loops against the vectorised ones), dam break 91,654 particles,
-default scheme: rates pass 88 -> 61 ms CPU on 1 thread, 33-41 -> 22-30 ms wall on 2 threads;
-the SPS pass unchanged (its neighbour scan dominates). A loop whose signature takes the stored
-neighbour list (``start``, ``nbr``: since session 6) is given this run's list, one that takes
-the cell list gets the cells (built at the same positions); the list's build is not in its time
-(it is reused over steps)."""
-import importlib.util, sys, time, numpy as np, numba
+The other checkout's ``slamsph`` is copied to a temporary folder as ``slamsph_old`` (its
+imports are relative), so both versions live in one process, each with its own physics terms
+(the terms' signatures change between versions). Prints the largest relative difference of
+the outputs and the best wall time of 6 passes per round and thread count.
+
+Session 8 (AMD EPYC Zen 3, 2 cores), default scheme, dam break, 2 threads, against each
+previous commit: one division for four reciprocals 7-10%, one accumulator for du/dy + dv/dx
+7-15%, unsigned loop positions 10-16% (bitwise the same sums).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import shutil
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numba
+import numpy as np
+
 from slamsph.bench import build_case
 from slamsph.simulation import Simulation
-import slamsph.backends.cpu as new
-import argparse
-ap = argparse.ArgumentParser()
-ap.add_argument("threads", type=int)
-ap.add_argument("--old", required=True, help="path of the other checkout's backends/cpu.py")
-ap.add_argument("--set", action="append", default=[])
-opts = ap.parse_args()
-spec = importlib.util.spec_from_file_location("slamsph.backends.cpu_old", opts.old)
-old = importlib.util.module_from_spec(spec); spec.loader.exec_module(old)
-numba.set_num_threads(opts.threads)
-case = build_case("dam-break", overrides=opts.set)
-c0 = case.speed_of_sound(); setup = case.build(c0)
-sim = Simulation(setup.particles, case.scheme, dx=case.dx, c0=c0, domain=setup.domain, bodies=setup.bodies, mirror=setup.mirror)
-for _ in range(3): sim.step()
-sch = sim.scheme
-k = sch.kernel
-cfg = case.scheme
-from slamsph.scheme import VISCOSITY_TERMS, DIFFUSION_TERMS
-from slamsph.physics import turbulence, xsph
-kernel = k
-lagged = cfg.sps and cfg.sps_gradient == "lagged"
-args_f = (kernel.fw, kernel.w, kernel.support, VISCOSITY_TERMS[cfg.viscosity], turbulence.sps_term if cfg.sps else turbulence.no_sps,
-          __import__("slamsph.scheme", fromlist=["x"]).diffusion_term(cfg, dx=case.dx, c0=c0), xsph.xsph_term if cfg.xsph_eps > 0 else xsph.no_xsph, turbulence.velocity_gradient_term if lagged else None)
-loops = {"old": old.make_rates_loop(*args_f), "new": new.make_rates_loop(*args_f)}
-p = sim.particles; w = sim.work
-from slamsph.neighbors import CellGrid, CellList
-# the cell loops get cells of the support (their own design), not the list's larger cells
-grid = CellGrid.covering(p.x.min(), p.x.max(), p.y.min(), p.y.max(), k.support * sim.h)
-c = CellList.allocate(grid, p.x.size)
-c.build(p.x, p.y)
-n = p.x.size
-import inspect
-nl = sim.neighbours
-def nargs(f):
-    listed = "start" in inspect.signature(f.py_func).parameters
-    return (nl.start, nl.index) if listed else (c.cell_of, c.cell_start, c.order, grid.ncx)
-def call(f, outs):
-    f(p.x, p.y, p.u, p.v, p.rho, w.pr, p.m, p.kind, w.txx, w.txy, w.tyy, *nargs(f), sim.params, *outs)
-def outs():
-    return [np.zeros(n) for _ in range(11)]
-res = {}
-for name, f in loops.items():
-    o = outs(); call(f, o); res[name] = o
-names = ["drho", "ax", "ay", "xu", "xv", "vsig", "fbx", "fby"]
-for a, b, nm in zip(res["new"], res["old"], names):
-    sc = np.abs(b).max() or 1.0
-    print(f"{nm}: max |new-old| / max|old| = {np.abs(a - b).max() / sc:.2e}")
-for rep in range(3):
-    for name, f in loops.items():
-        o = res[name]
-        t0 = time.perf_counter(); c0_ = time.process_time()
-        for _ in range(10): call(f, o)
-        dt = (time.perf_counter() - t0) / 10; dc = (time.process_time() - c0_) / 10
-        print(f"{rep} {name}: {dt*1e3:.1f} ms wall  {dc*1e3:.1f} ms cpu per pass ({n} particles)")
-sps = {"old": old.make_sps_loop(kernel.fw, kernel.support), "new": new.make_sps_loop(kernel.fw, kernel.support)}
-so = {}
-for name, f in sps.items():
-    o = [np.zeros(n) for _ in range(3)]
-    f(p.x, p.y, p.u, p.v, p.rho, p.m, p.kind, *nargs(f), sim.params, *o)
-    so[name] = o
-for a_, b_ in zip(so["new"], so["old"]):
-    print(f"sps stress: max |new-old| / max|old| = {np.abs(a_ - b_).max() / (np.abs(b_).max() or 1.0):.2e}")
-for rep in range(3):
-    for name, f in sps.items():
-        o = so[name]
-        t0 = time.perf_counter(); c0_ = time.process_time()
-        for _ in range(10):
-            f(p.x, p.y, p.u, p.v, p.rho, p.m, p.kind, *nargs(f), sim.params, *o)
-        dt = (time.perf_counter() - t0) / 10; dc = (time.process_time() - c0_) / 10
-        print(f"{rep} sps {name}: {dt*1e3:.1f} ms wall  {dc*1e3:.1f} ms cpu per pass")
+
+
+def load_old(src: Path):
+    """The other checkout's package, imported as ``slamsph_old``."""
+    tmp = Path(tempfile.mkdtemp(prefix="slamsph_ab_"))
+    shutil.copytree(src / "slamsph", tmp / "slamsph_old")
+    sys.path.insert(0, str(tmp))
+    return {name: importlib.import_module(f"slamsph_old.{name}")
+            for name in ("scheme", "kernels", "backends.cpu")}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--old-src", required=True, type=Path, help="the other checkout's src folder")
+    ap.add_argument("--rounds", type=int, default=6)
+    ap.add_argument("--threads", type=int, nargs="+", default=[2, 1])
+    ap.add_argument("--case", default="dam-break")
+    ap.add_argument("--set", action="append", default=[], help="NAME=VALUE, as for slamsph bench")
+    args = ap.parse_args()
+
+    old = load_old(args.old_src)
+    case = build_case(args.case, overrides=args.set)
+    c0 = case.speed_of_sound()
+    setup = case.build(c0)
+    sim = Simulation(setup.particles, case.scheme, dx=case.dx, c0=c0, domain=setup.domain,
+                     bodies=setup.bodies, mirror=setup.mirror)
+    for _ in range(3):
+        sim.step()
+    p, w, nl = sim.particles, sim.work, sim.neighbours
+    has_bodies = bool((p.kind == 2).any())
+    # the old scheme's own loop for the same configuration (its terms, its kernel functions)
+    old_scheme = old["scheme"].build_scheme(case.scheme, dx=case.dx, c0=c0, bodies=has_bodies)
+    old_params = old["scheme"].StepParams(*sim.params)
+    base = (p.x, p.y, p.u, p.v, p.rho, w.pr, p.m, p.kind, w.txx, w.txy, w.tyy, nl.start, nl.index)
+    outs = {v: [np.zeros(p.n) for _ in range(11)] for v in ("old", "new")}
+    calls = {"old": lambda: old_scheme.rates(*base, old_params, *outs["old"]),
+             "new": lambda: sim.scheme.rates(*base, sim.params, *outs["new"])}
+    for call in calls.values():
+        call()
+    diff = max(float(np.abs(a - b).max() / max(np.abs(a).max(), 1e-300))
+               for a, b in zip(outs["old"], outs["new"]))
+    print(f"{args.case}, {p.n} particles: largest difference of the outputs / their largest value: {diff:.2e}")
+    for rnd in range(args.rounds):
+        for threads in args.threads:
+            numba.set_num_threads(threads)
+            row = []
+            for name, call in calls.items():
+                best = float("inf")
+                for _ in range(6):
+                    t0 = time.perf_counter()
+                    call()
+                    best = min(best, time.perf_counter() - t0)
+                row.append(f"{name} {best * 1e3:6.2f} ms")
+            print(f"  round {rnd + 1}, {threads} thread(s): " + "  ".join(row))
+
+
+if __name__ == "__main__":
+    main()
