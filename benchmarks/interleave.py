@@ -1,4 +1,4 @@
-"""LLVM's interleave count for the pair loops (``slamsph.backends.cpu.PAIR_INTERLEAVE``): the
+"""LLVM's interleave count for the pair loops (``slamsph.backends.simd.PAIR_INTERLEAVE``): the
 dam-break rates pass (default scheme, lagged SPS) and the two passes of the two-pass SPS form,
 each compiled with LLVM's own choice ("llvm") and with interleave counts 1 and 2, timed
 interleaved in one process (best of 6 passes per round, wall time), on 1 and 2 threads. All
@@ -19,7 +19,7 @@ import time
 import numba
 import numpy as np
 
-from slamsph.backends import cpu
+from slamsph.backends import cpu, simd
 from slamsph.bench import build_case
 from slamsph.physics import momentum, turbulence, xsph
 from slamsph.scheme import diffusion_term
@@ -29,9 +29,9 @@ from slamsph.simulation import Simulation
 def compile_variant(factory, count):
     """A fresh loop from ``factory()``, compiled with interleave ``count`` (None: LLVM's choice)."""
     loop = factory()
-    del loop.compile  # the factory's wrapper (cpu.compiled_with_interleave): numba's own again
+    del loop.compile  # the factory's wrapper (simd.compiled_with_interleave): numba's own again
     if count is not None:
-        loop = cpu.compiled_with_interleave(loop, count)
+        loop = simd.compiled_with_interleave(loop, count)
     return loop
 
 

@@ -1,11 +1,11 @@
-"""The interleave count of the pair loops (``backends.cpu.compiled_with_interleave``): it takes
+"""The interleave count of the pair loops (``backends.simd.compiled_with_interleave``): it takes
 effect for the wrapped function only, and LLVM's default returns after its compilation."""
 import re
 
 import numpy as np
 from numba import njit
 
-from slamsph.backends import cpu
+from slamsph.backends import cpu, simd
 
 
 def _sum(a):
@@ -29,8 +29,8 @@ def test_interleave_count_applies_to_the_wrapped_function_only():
     a = np.linspace(0.0, 1.0, 1001)
     before = _fresh()
     before(a)
-    one = cpu.compiled_with_interleave(_fresh(), 1)
-    four = cpu.compiled_with_interleave(_fresh(), 4)
+    one = simd.compiled_with_interleave(_fresh(), 1)
+    four = simd.compiled_with_interleave(_fresh(), 4)
     after = _fresh()
     for f in (before, one, four, after):
         assert np.isclose(f(a), float(a @ a), rtol=1e-13)
@@ -46,4 +46,4 @@ def test_the_pair_loops_compile_with_the_chosen_count():
     k = get_kernel("cubic")
     loop = cpu.make_sps_loop(k.fw, k.support)
     assert loop.compile.__name__ == "compile_with_interleave"  # the wrapper, not numba's own
-    assert cpu.PAIR_INTERLEAVE >= 1
+    assert simd.PAIR_INTERLEAVE >= 1

@@ -20,10 +20,11 @@ check per division), the signal-speed maximum over integer bit patterns (``backe
 terms without a call LLVM cannot vectorise (the Fourtakas term's power: ``physics.continuity``).
 Dam break, default scheme, 1 thread (CPU time): the rates pass 88 ms (scalar, cells) -> 61
 (vectorised, cells, session 5) -> 42 (list); the SPS pass 27 -> 20 ms.
-Per pair the loops compute sqrt(r^2) once, the kernel gradient factor fw = (dW/dr)/r without a
-division where the kernel allows it (``Kernel.fw``), and 1/(r^2 + eta^2), 1/(rho_i + rho_j) and
-m_j/rho_j once for all terms, from one division (``pair_reciprocals``: the division unit bounds
-the vectorised loop); the loops over a row run over unsigned positions, so that numba emits no
+Per pair the loops compute sqrt(r^2) once, the kernel gradient factor fw = (dW/dr)/r (in the
+rates loop ``Kernel.fw_ir``, given 1/r), and 1/(r^2 + eta^2), 1/(rho_i + rho_j), m_j/rho_j and
+1/r once for all terms, from one division (``pair_reciprocals``: the division unit bounds the
+vectorised loop); the pair loops compile with LLVM's interleave count 1
+(``simd.PAIR_INTERLEAVE``: fewer spills); the loops over a row run over unsigned positions, so that numba emits no
 negative-index (wraparound) test per index (24 of the 250 instructions of a vector iteration
 on AVX2 before, session 8);
 per particle p/rho^2 (``pr``, with the pressure) and tau/rho^2 (with the SPS stress) are stored,
@@ -36,10 +37,8 @@ state) are in ``slamsph.backends.cpu_update``.
 from __future__ import annotations
 
 import math
-from contextlib import contextmanager
 from functools import lru_cache
 
-import llvmlite.binding as llvm
 import numpy as np
 from numba import njit, prange
 
@@ -48,7 +47,7 @@ from ..physics.continuity import continuity_term
 from ..physics.momentum import pressure_term
 from ..physics.turbulence import sps_stress
 from ..state import BODY, FLUID
-from .simd import as_bits, from_bits
+from .simd import as_bits, compiled_with_interleave, from_bits
 
 #: particles per parallel work item
 CHUNK = 64
@@ -58,43 +57,10 @@ CHUNK = 64
 #: body-force share, then keep NaN semantics); the loops test no value for NaN, so a NaN still
 #: propagates through the arithmetic to the run's checks (``Simulation.check``)
 PAIR_FASTMATH = {"reassoc", "nsz", "contract", "arcp", "nnan"}
-#: LLVM's interleave count for the vectorised pair loops (vector iterations per loop
-#: iteration). Left to itself LLVM picks 4 for the rates loop on AVX2 (16 pairs an iteration):
-#: its 12 sums then need 48 vector accumulators, and the loop spills to the stack (on the
-#: 2-core AMD Zen 3 of session 8: 337 vmovupd in the loop, 665 of its 1236 instructions touch
-#: memory). With 1: the dam-break rates pass 18.0-18.6 ms on 2 threads against 22.4-24.5
-#: (interleaved in one process, ``benchmarks/interleave.py``)
-PAIR_INTERLEAVE = 1
-
-
-@contextmanager
-def vector_interleave(count: int):
-    """LLVM's loop vectoriser with the interleave count ``count`` (its option
-    -force-vector-interleave, process-wide) while the block runs; then back to 0, LLVM's
-    default (its cost model chooses). Numba compiles under a global lock, so only the code
-    compiled in the block is affected."""
-    llvm.set_option("slamsph", f"-force-vector-interleave={int(count)}")
-    try:
-        yield
-    finally:
-        llvm.set_option("slamsph", "-force-vector-interleave=0")
-
-
-def compiled_with_interleave(dispatcher, count: int = PAIR_INTERLEAVE):
-    """``dispatcher`` (a numba njit function), made to compile every signature (and the njit
-    functions it calls that are compiled with it) with the interleave count ``count``: numba
-    has no per-function setting, so its ``compile`` method, which a call with new argument
-    types goes through, is wrapped for this one object."""
-    compile_signature = dispatcher.compile
-
-    def compile_with_interleave(sig):
-        with vector_interleave(count):
-            return compile_signature(sig)
-
-    dispatcher.compile = compile_with_interleave
-    return dispatcher
-
-
+#: floor of a pair's distance in the rates loop, in units of h (r = 0 would make its
+#: reciprocals, ``pair_reciprocals``, inf and NaN; the list leaves out pairs closer than 1e-6 h
+#: at its build, but particles may come closer before the next)
+R_FLOOR = 1e-12
 @njit(inline="always", cache=True)
 def pair_reciprocals(r2e, rho_i, rho_j, m_j, r):
     """(1/r2e, 1/(rho_i + rho_j), m_j/rho_j, 1/r) from one division: the reciprocal of the
@@ -135,7 +101,7 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
         nbr[lo:hi] (pairs beyond the support have no kernel weight; the signal speed is masked)."""
         h = prm.h
         support2 = (support * h) ** 2
-        tiny = 1e-12 * h  # a floor for r: the list leaves out pairs closer than 1e-6 h
+        tiny = R_FLOOR * h
         xi = x[i]
         yi = y[i]
         ui = u[i]
@@ -164,7 +130,7 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
         h = prm.h
         eta2 = prm.eta2
         support2 = (support * h) ** 2
-        tiny = 1e-12 * h  # a floor for r: the list leaves out pairs closer than 1e-6 h
+        tiny = R_FLOOR * h
         xi = x[i]
         yi = y[i]
         ui = u[i]
