@@ -60,24 +60,10 @@ def cubic_dwdr(r, h):
 
 
 @njit(inline="always", cache=True)
-def cubic_fw(r, h):
-    """(dW/dr) / r of the 2D cubic spline, the factor of grad_i W_ij = fw (r_i - r_j): written
-    so that the inner shell (q < 1) needs no division by r."""
-    ih = 1.0 / h
-    q = r * ih
-    alpha = 10.0 / (7.0 * math.pi * h * h)
-    if q < 1.0:
-        return alpha * ih * ih * (-3.0 + 2.25 * q)
-    if q < 2.0:
-        t = 2.0 - q
-        return -alpha * ih * 0.75 * t * t / r
-    return 0.0
-
-
-@njit(inline="always", cache=True)
 def cubic_fw_ir(r, ir, h):
-    """``cubic_fw`` given ir = 1/r as well (the rates loop has it from its one division per
-    pair, ``backends.cpu.pair_reciprocals``): no division at all."""
+    """(dW/dr) / r of the 2D cubic spline, the factor of grad_i W_ij = fw (r_i - r_j), given
+    ir = 1/r (the rates loop has it from its one division per pair,
+    ``backends.cpu.pair_reciprocals``); the inner shell (q < 1) does not use it."""
     ih = 1.0 / h
     q = r * ih
     alpha = 10.0 / (7.0 * math.pi * h * h)
@@ -87,6 +73,13 @@ def cubic_fw_ir(r, ir, h):
         t = 2.0 - q
         return -alpha * ih * 0.75 * t * t * ir
     return 0.0
+
+
+@njit(inline="always", cache=True)
+def cubic_fw(r, h):
+    """``cubic_fw_ir`` computing 1/r itself, only where the outer shell (r >= h) needs it: no
+    division in the inner shell, none by r = 0."""
+    return cubic_fw_ir(r, 1.0 / r if r >= h else 0.0, h)
 
 
 @njit(inline="always", cache=True)

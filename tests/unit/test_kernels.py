@@ -110,3 +110,19 @@ def test_gradient_factors_are_dwdr_over_r(name):
         want = k.dwdr(r, h) / r
         for got in (k.fw(r, h), k.fw_ir(r, 1.0 / r, h)):
             assert abs(got - want) <= 1e-13 * abs(k.dwdr(0.5 * h, h) / (0.5 * h))
+
+
+def test_cubic_gradient_factor_at_zero_distance_is_finite():
+    """Two particles at one point (r = 0): the inner shell's limit, no division by zero, also
+    under numba's Python error model (which raises ZeroDivisionError)."""
+    from numba import njit
+
+    cubic_fw = get_kernel("cubic").fw
+
+    @njit  # numba's default error model: a division by zero would raise
+    def fw(r, h):
+        return cubic_fw(r, h)
+
+    h = 0.01
+    assert np.isfinite(fw(0.0, h))
+    assert fw(0.0, h) == pytest.approx(cubic_fw(1e-9 * h, h), rel=1e-6)
