@@ -23,11 +23,10 @@ Dam break, default scheme, 1 thread (CPU time): the rates pass 88 ms (scalar, ce
 Per pair the loops compute sqrt(r^2) once, the kernel gradient factor fw = (dW/dr)/r (in the
 rates loop ``Kernel.fw_ir``, given 1/r), and 1/(r^2 + eta^2), 1/(rho_i + rho_j), m_j/rho_j and
 1/r once for all terms, from one division (``pair_reciprocals``: the division unit bounds the
-vectorised loop); the pair loops compile with LLVM's interleave count 1
-(``simd.PAIR_INTERLEAVE``: fewer spills); the loops over a row run over unsigned positions, so that numba emits no
-negative-index (wraparound) test per index (24 of the 250 instructions of a vector iteration
-on AVX2 before, session 8);
-per particle p/rho^2 (``pr``, with the pressure) and tau/rho^2 (with the SPS stress) are stored,
+vectorised loop). Session 8 (AMD Zen 3, AVX2): the pair loops compile with LLVM's interleave
+count 1 (``simd.PAIR_INTERLEAVE``: fewer spills), and run over unsigned positions, so that
+numba emits no negative-index (wraparound) test per index (24 of the 250 instructions of a
+vector iteration before). Per particle p/rho^2 (``pr``, with the pressure) and tau/rho^2 (with the SPS stress) are stored,
 so the pair terms need no division by rho_j^2. Particles are processed in chunks of ``CHUNK``.
 The wall, filter, shifting and interpolation passes (not in the default scheme, or run rarely)
 scan the cell list directly. The integrator's per-particle updates (fused with the equation of
@@ -177,7 +176,7 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
             wx, wy = xsph(i, j, rho, m, kind, du, dv, w_fn(r, h), irs)
             xsu += wx
             xsv += wy
-            a1, a2, a3, a4 = gradient(j, vj, du, dv, gx, gy)
+            a1, a2, a3, a4 = gradient(vj, du, dv, gx, gy)
             g11 += a1
             g12 += a2 + a3
             g22 += a4
@@ -245,8 +244,7 @@ def make_sps_loop(fw_fn, support):
             dx = xi - x[j]
             dy = yi - y[j]
             fw = fw_fn(math.sqrt(dx * dx + dy * dy), h)
-            a1, a2, a3, a4 = velocity_gradient_term(j, m[j] / rho[j], ui - u[j], vi - v[j], fw * dx,
-                                                    fw * dy)
+            a1, a2, a3, a4 = velocity_gradient_term(m[j] / rho[j], ui - u[j], vi - v[j], fw * dx, fw * dy)
             dudx += a1
             dudy += a2
             dvdx += a3

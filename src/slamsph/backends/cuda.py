@@ -161,7 +161,7 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
                 wx, wy = xsph_d(i, j, rho, m, kind, du, dv, w_d(r, h), irs)
                 xsu += wx
                 xsv += wy
-                a1, a2, a3, a4 = grad_d(j, vj, du, dv, gx, gy)
+                a1, a2, a3, a4 = grad_d(vj, du, dv, gx, gy)
                 g11 += a1
                 g12 += a2
                 g21 += a3
@@ -253,7 +253,7 @@ def make_sps_loop(fw_fn, support):
                 if r2 >= support2 or r2 < tiny:
                     continue
                 fw = fw_d(math.sqrt(r2), h)
-                a1, a2, a3, a4 = grad_d(j, m[j] / rho[j], ui - u[j], vi - v[j], fw * dx, fw * dy)
+                a1, a2, a3, a4 = grad_d(m[j] / rho[j], ui - u[j], vi - v[j], fw * dx, fw * dy)
                 dudx += a1
                 dudy += a2
                 dvdx += a3

@@ -20,8 +20,8 @@ Per-particle and per-pair factors are computed once by the loops and passed in: 
 p/rho^2 of every particle (computed with the pressure); per pair ``ir2e`` = 1/(|r_ij|^2 + eta^2)
 (shared by the viscosity, the density diffusion and the time step's signal speed), ``irs`` =
 1/(rho_i + rho_j) (the viscosity and XSPH) and ``vj`` = m_j / rho_j (the density diffusion and
-the velocity gradient): the CPU loop gets all three from one division
-(``backends.cpu.pair_reciprocals``).
+the velocity gradient): the CPU rates loop gets all three, and the kernel's 1/r, from one
+division (``backends.cpu.pair_reciprocals``).
 """
 
 from __future__ import annotations

@@ -53,12 +53,12 @@ def sps_term(i, j, txx, txy, tyy, m, gx, gy):
 
 
 @njit(inline="always", cache=True)
-def velocity_gradient_term(j, vj, du, dv, gx, gy):
+def velocity_gradient_term(vj, du, dv, gx, gy):
     """(m_j/rho_j)(v_j - v_i) (x) grad_i W_ij: one pair's share of (du/dx, du/dy, dv/dx, dv/dy)_i
     (du = u_i - u_j, so the sign is flipped here; vj = m_j / rho_j, computed by the loop)."""
     return -vj * du * gx, -vj * du * gy, -vj * dv * gx, -vj * dv * gy
 
 
 @njit(inline="always", cache=True)
-def no_velocity_gradient(j, vj, du, dv, gx, gy):
+def no_velocity_gradient(vj, du, dv, gx, gy):
     return 0.0, 0.0, 0.0, 0.0
