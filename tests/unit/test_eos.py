@@ -30,3 +30,25 @@ def test_hydrostatic_density_gives_rho_g_depth():
     rho = hydrostatic_density(depth, rho0=1000.0, g=9.81, b=b, gamma=7.0)
     p = np.array([tait_pressure(r, 1000.0, b, 7.0) for r in rho])
     assert np.allclose(p, 1000.0 * 9.81 * depth, rtol=1e-12, atol=1e-9)
+
+
+@pytest.mark.parametrize("gamma", [7.0, 5.0, 7.5])
+def test_fused_updates_take_the_tait_equation_for_any_gamma(gamma):
+    """The integrator's fused updates run one loop for gamma = 7 (three products) and another
+    for any other gamma (the power): both give B((rho/rho0)^gamma - 1) and p/rho^2."""
+    from slamsph.backends import cpu_update
+    from slamsph.state import FLUID, WALL
+
+    rng = np.random.default_rng(3)
+    n = 257
+    rho0, b = 1000.0, 2.5e5
+    rho = rho0 * (1.0 + 0.02 * rng.standard_normal(n))
+    kind = np.where(np.arange(n) % 5 == 0, WALL, FLUID).astype(np.int8)
+    p = np.zeros(n)
+    pr = np.zeros(n)
+    cpu_update.update_pressure(rho, p, pr, kind, rho0, b, gamma)
+    want_rho = np.where((kind != FLUID) & (rho < rho0), rho0, rho)
+    want_p = b * ((want_rho / rho0) ** gamma - 1.0)
+    np.testing.assert_allclose(rho, want_rho, rtol=0, atol=0)
+    np.testing.assert_allclose(p, want_p, rtol=1e-12, atol=1e-9 * b)
+    np.testing.assert_allclose(pr, want_p / want_rho**2, rtol=1e-12, atol=1e-15)
