@@ -28,8 +28,7 @@ from pathlib import Path
 import numba
 import numpy as np
 
-from slamsph.bench import build_case
-from slamsph.simulation import Simulation
+from slamsph.bench import build_case, case_simulation
 
 
 def load_old(src: Path):
@@ -53,11 +52,7 @@ def main() -> None:
     old = load_old(args.old_src)
     case = build_case(args.case, overrides=args.set)
     c0 = case.speed_of_sound()
-    setup = case.build(c0)
-    sim = Simulation(setup.particles, case.scheme, dx=case.dx, c0=c0, domain=setup.domain,
-                     bodies=setup.bodies, mirror=setup.mirror)
-    for _ in range(3):
-        sim.step()
+    sim = case_simulation(case, steps=3)
     p, w, nl = sim.particles, sim.work, sim.neighbours
     has_bodies = bool((p.kind == 2).any())
     # the old scheme's own loop for the same configuration (its terms, its kernel functions)

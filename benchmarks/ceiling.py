@@ -18,8 +18,7 @@ import numba
 import numpy as np
 
 from bare_loop import make_listed_pass
-from slamsph.bench import build_case
-from slamsph.simulation import Simulation
+from slamsph.bench import build_case, case_simulation
 
 
 def main() -> None:
@@ -27,13 +26,7 @@ def main() -> None:
     ap.add_argument("--rounds", type=int, default=6)
     ap.add_argument("--threads", type=int, nargs="+", default=[2, 1])
     args = ap.parse_args()
-    case = build_case("dam-break", overrides=[])
-    c0 = case.speed_of_sound()
-    setup = case.build(c0)
-    sim = Simulation(setup.particles, case.scheme, dx=case.dx, c0=c0, domain=setup.domain,
-                     bodies=setup.bodies)
-    for _ in range(3):
-        sim.step()
+    sim = case_simulation(build_case("dam-break"), steps=3)
     p, w, nl = sim.particles, sim.work, sim.neighbours
     n = p.n
     bare = make_listed_pass()

@@ -20,10 +20,9 @@ import numba
 import numpy as np
 
 from slamsph.backends import cpu, simd
-from slamsph.bench import build_case
+from slamsph.bench import build_case, case_simulation
 from slamsph.physics import momentum, turbulence, xsph
 from slamsph.scheme import diffusion_term
-from slamsph.simulation import Simulation
 
 
 def compile_variant(factory, count):
@@ -41,13 +40,9 @@ def main() -> None:
     ap.add_argument("--counts", type=int, nargs="+", default=[1, 2])
     args = ap.parse_args()
 
-    case = build_case("dam-break", overrides=[])
+    case = build_case("dam-break")
     c0 = case.speed_of_sound()
-    built = case.build(c0)
-    sim = Simulation(built.particles, case.scheme, dx=case.dx, c0=c0, domain=built.domain,
-                     bodies=built.bodies)
-    for _ in range(3):
-        sim.step()
+    sim = case_simulation(case, steps=3)
     p, w, nl, k = sim.particles, sim.work, sim.neighbours, sim.scheme.kernel
     diffusion = diffusion_term(case.scheme, dx=case.dx, c0=c0)
 

@@ -14,18 +14,14 @@ import time
 import numba
 
 from slamsph.backends import cpu
-from slamsph.bench import build_case
+from slamsph.bench import build_case, case_simulation
 from slamsph.physics import continuity, momentum, turbulence, xsph
 from slamsph.scheme import diffusion_term
-from slamsph.simulation import Simulation
 
 numba.set_num_threads(1)
-case = build_case("dam-break", overrides=[])
+case = build_case("dam-break")
 c0 = case.speed_of_sound()
-s = case.build(c0)
-sim = Simulation(s.particles, case.scheme, dx=case.dx, c0=c0, domain=s.domain, bodies=s.bodies)
-for _ in range(3):
-    sim.step()
+sim = case_simulation(case, steps=3)
 k = sim.scheme.kernel
 # the default's velocity-gradient sums (the lagged SPS stress) and no body-force share (no bodies)
 gradient = turbulence.velocity_gradient_term if sim.scheme.sps_lagged else None

@@ -89,6 +89,18 @@ def build_case(name: str, *, dx: float | None = None, scheme=None, backend: str 
     return case.validate()
 
 
+def case_simulation(case, *, steps: int = 0) -> Simulation:
+    """A ``Simulation`` of the (validated) ``case`` at its own speed of sound, advanced by
+    ``steps`` steps: the state the bench and the scripts in ``benchmarks/`` start from."""
+    c0 = case.speed_of_sound()
+    setup = case.build(c0)
+    sim = Simulation(setup.particles, case.scheme, dx=case.dx, c0=c0, domain=setup.domain,
+                     bodies=setup.bodies, mirror=setup.mirror)
+    for _ in range(steps):
+        sim.step()
+    return sim
+
+
 def bench_case(name: str, *, steps: int = 100, warmup: int = 3, dx: float | None = None,
                scheme=None, threads: int | None = None, probe_every: int = 1,
                backend: str | None = None, case=None, overrides=()) -> dict:
@@ -96,15 +108,10 @@ def bench_case(name: str, *, steps: int = 100, warmup: int = 3, dx: float | None
         numba.set_num_threads(threads)
     if case is None:
         case = build_case(name, dx=dx, scheme=scheme, backend=backend, overrides=overrides)
-    c0 = case.speed_of_sound()
     tracemalloc.start()  # numpy reports its allocations to tracemalloc
     t0 = time.perf_counter()
-    setup = case.build(c0)
-    sim = Simulation(setup.particles, case.scheme, dx=case.dx, c0=c0, domain=setup.domain,
-                     bodies=setup.bodies, mirror=setup.mirror)
-    del setup
-    for _ in range(max(warmup, case.scheme.resort_every)):  # one re-sort: spares allocated
-        sim.step()
+    # at least one re-sort: its spares allocated
+    sim = case_simulation(case, steps=max(warmup, case.scheme.resort_every))
     compile_s = time.perf_counter() - t0
     peak = _traced_peak()
     tracemalloc.reset_peak()
