@@ -21,6 +21,20 @@ Face pressure (probes, pressure distributions)
     transducer's diameter) the reading is the mean over the footprint, at points dx/4 apart, with
     its dry part at zero gauge pressure (a transducer reads the force on its whole face over its
     area), NaN only while all of it is dry.
+Face pressure from the body's reaction (``readout = "reaction"``)
+    The pressure the wall model puts on the body: the force each fluid particle i exerts on the
+    body particles, F_i = -m_i fb_i (the reaction of its pair forces with them, the same forces
+    whose sum is the body force, ``Simulation.body_force``), is carried to the nearest point of
+    the surface, arc length s_i, as a load per unit width q_i = -F_i . n_i (n the unit outward
+    normal there). The pressure is the load per length along the surface: with a sensor
+    ``footprint`` L, the load on [s - L/2, s + L/2] divided by L (what a transducer of that size
+    reads: the force on its face over its area); as a point reading (no footprint), the loads
+    smoothed along the surface with the 1D cubic spline of the scheme's h,
+    p(s) = sum_i q_i W1(s - s_i) / int W1, the integral taken over the surface (a reading at an
+    end of it, the apex of a half wedge, is not halved). Integrated along the surface it gives
+    back the normal part of the body force, whatever the resolution; the fluid read-out a
+    distance ``offset`` outside the face (above) integrated to 2-8% below it on the 30 deg wedge
+    (issue 19). Dry points read NaN by the same rule as the fluid read-out.
 Wetted length (spray root)
     Along the face, at points a distance ``offset`` outside it, the fluid thickness measured
     along the outward normal (the distance to where the fill fraction falls below 1/2). The
@@ -37,6 +51,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .probes import fluid_touches, interpolate_fluid
+from .state import FLUID
 
 
 @dataclass(frozen=True)
@@ -177,3 +192,128 @@ def integrate_face_moment(s: np.ndarray, p: np.ndarray, face: Face, about: tuple
     arm = (px - about[0]) * face.ny - (py - about[1]) * face.nx
     f = -pp * arm
     return float(np.trapezoid(f, s)) if hasattr(np, "trapezoid") else float(np.trapz(f, s))
+
+
+#: the ways of reading the pressure on a body (module docstring): the fluid's pressure next to
+#: the face, or the reaction of the wall model's pair forces per length of the face
+READOUTS = ("fluid", "reaction")
+
+
+@dataclass(frozen=True)
+class BodyLoads:
+    """The forces per unit width (N/m) the real fluid particles that have body neighbours exert on
+    the body particles (last evaluation of the rates), at those fluid particles' positions."""
+
+    x: np.ndarray
+    y: np.ndarray
+    fx: np.ndarray
+    fy: np.ndarray
+
+
+def body_loads(sim) -> BodyLoads:
+    """The reactions -m_i fb_i of the real fluid particles with a body share fb_i (module
+    docstring)."""
+    n = sim.n_real
+    p, w = sim.particles, sim.work
+    fbx, fby = w.fbx[:n], w.fby[:n]
+    idx = np.flatnonzero((p.kind[:n] == FLUID) & ((fbx != 0.0) | (fby != 0.0)))
+    m = p.m[idx]
+    return BodyLoads(p.x[idx].copy(), p.y[idx].copy(), -m * fbx[idx], -m * fby[idx])
+
+
+def _cubic_1d(q: np.ndarray) -> np.ndarray:
+    """The 1D cubic spline times h (unit integral over q in (-2, 2))."""
+    a = np.abs(q)
+    return (2.0 / 3.0) * np.where(a < 1.0, 1.0 - 1.5 * a * a + 0.75 * a ** 3,
+                                  np.where(a < 2.0, 0.25 * (2.0 - a) ** 3, 0.0))
+
+
+def _cubic_1d_integral(q: np.ndarray) -> np.ndarray:
+    """int_{-2}^{q} of ``_cubic_1d`` (0 below -2, 1 above 2)."""
+    a = np.minimum(np.abs(q), 2.0)
+    inner = a - 0.5 * a ** 3 + 0.1875 * a ** 4  # int_0^a (1 - 1.5 t^2 + 0.75 t^3) dt, a <= 1
+    outer = 0.75 - (2.0 - a) ** 4 / 16.0  # int_0^1 + int_1^a 0.25 (2 - t)^3 dt, 1 <= a <= 2
+    half = (2.0 / 3.0) * np.where(a < 1.0, inner, outer)  # int_0^a, 1/2 at a = 2
+    return 0.5 + np.sign(q) * half
+
+
+def _assign_loads(sim, sides, loads: BodyLoads, reach: float):
+    """For each side, the (arc lengths, normal loads) of the loads whose nearest surface point,
+    over all sides, is on it within ``reach`` (m); sides are (points_at, s_max)."""
+    from scipy.spatial import cKDTree
+
+    step = sim.dx / 8.0
+    pts, side_of, s_of, nx_of, ny_of = [], [], [], [], []
+    for k, (points_at, s_max) in enumerate(sides):
+        ss = np.append(np.arange(0.0, s_max, step), s_max)
+        px, py, nx, ny = points_at(ss)
+        pts.append(np.column_stack([px, py]))
+        side_of.append(np.full(ss.size, k))
+        s_of.append(ss)
+        nx_of.append(np.broadcast_to(nx, ss.shape))
+        ny_of.append(np.broadcast_to(ny, ss.shape))
+    pts = np.vstack(pts)
+    side_of, s_of = np.concatenate(side_of), np.concatenate(s_of)
+    nx_of, ny_of = np.concatenate(nx_of), np.concatenate(ny_of)
+    out = [(np.empty(0), np.empty(0)) for _ in sides]
+    if loads.x.size == 0:
+        return out
+    dist, near = cKDTree(pts).query(np.column_stack([loads.x, loads.y]), distance_upper_bound=reach)
+    ok = np.isfinite(dist)
+    near = near[ok]
+    q = -(loads.fx[ok] * nx_of[near] + loads.fy[ok] * ny_of[near])
+    for k in range(len(sides)):
+        on = side_of[near] == k
+        out[k] = (s_of[near][on], q[on])
+    return out
+
+
+def reaction_pressure(sim, sides, s_list, *, footprint: float) -> list[np.ndarray]:
+    """Pressure (Pa) from the body's reaction (module docstring) at the arc lengths ``s_list[k]``
+    of each side k; ``sides`` are (points_at, s_max), ``points_at(s)`` as in ``sensor_pressure``.
+    A point (``footprint`` 0) reads NaN where dry, a sensor only while all of it is dry."""
+    h = sim.h
+    support = sim.scheme.kernel.support
+    assigned = _assign_loads(sim, sides, body_loads(sim), reach=support * h + sim.dx)
+    out = []
+    for (points_at, s_max), (si, qi), s in zip(sides, assigned, s_list):
+        s = np.atleast_1d(np.asarray(s, float))
+        if footprint > 0.0:
+            lo = np.clip(s - 0.5 * footprint, 0.0, s_max)
+            hi = np.clip(s + 0.5 * footprint, 0.0, s_max)
+            inside = (si[None, :] >= lo[:, None]) & (si[None, :] < hi[:, None])
+            p = (inside * qi[None, :]).sum(axis=1) / np.maximum(hi - lo, 1e-300)
+            n_sub = int(math.ceil(footprint / (0.25 * sim.dx))) + 1
+            u = np.linspace(-0.5 * footprint, 0.5 * footprint, n_sub)
+            ss = np.clip(s[:, None] + u[None, :], 0.0, s_max).ravel()
+            wet = wetted(sim, points_at, ss, s_max=s_max).reshape(s.size, n_sub).any(axis=1)
+        else:
+            w = _cubic_1d((s[:, None] - si[None, :]) / h) / h
+            norm = _cubic_1d_integral((s_max - s) / h) - _cubic_1d_integral((0.0 - s) / h)
+            p = (w * qi[None, :]).sum(axis=1) / norm
+            wet = wetted(sim, points_at, s, s_max=s_max)
+        out.append(np.where(wet, p, np.nan))
+    return out
+
+
+def surface_pressure(sim, sides, s_list, *, readout: str, offset: float, footprint: float = 0.0) -> list[np.ndarray]:
+    """Pressure (Pa) at the arc lengths ``s_list[k]`` of each side k of a body, read as
+    ``readout`` says (``READOUTS``, module docstring): 'fluid', the fluid's pressure ``offset``
+    outside the surface, or 'reaction', the body's reaction per length; ``sides`` are
+    (points_at, s_max), ``points_at(s)`` as in ``sensor_pressure``; over a sensor ``footprint``
+    (m; 0: points)."""
+    if readout == "reaction":
+        return reaction_pressure(sim, sides, s_list, footprint=footprint)
+    if readout != "fluid":
+        raise ValueError(f"readout = {readout!r}; choose one of {list(READOUTS)}")
+    return [sensor_pressure(sim, points_at, s, offset=offset, footprint=footprint, s_max=s_max)
+            for (points_at, s_max), s in zip(sides, s_list)]
+
+
+def face_side(face: Face):
+    """(points_at, s_max) of a straight face, for ``surface_pressure``."""
+    def points_at(ss):
+        px, py = face.points(ss, 0.0)
+        return px, py, face.nx, face.ny
+
+    return points_at, face.length

@@ -42,12 +42,12 @@ from typing import ClassVar
 import numpy as np
 
 from ..bodies import BodySet, RigidBody, rotate
-from ..config import ConfigError, _check_positive, _check_range
+from ..config import ConfigError, _check_choice, _check_positive, _check_range
 from ..geometry import block, tank_walls, wall_layers, wedge_body
 from ..io.files import read_csv
 from ..signals import probe_peaks
 from ..state import BODY, FLUID, WALL
-from ..surface import Face
+from ..surface import READOUTS, Face
 from .base import Case, Setup, join_particles
 from .entry import BodyMotionRecord, EntryMotion
 from .wedge_outputs import SnapshotWriter, WedgeForce, WedgeProbes, WettedLength
@@ -77,6 +77,10 @@ class WedgeEntry(EntryMotion, Case):
     probe_footprint     sensor size (m along the face, like a transducer's diameter) over which a
                         probe averages the pressure, its dry part at 0 (``slamsph.surface``);
                         0 = a point
+    pressure_readout    how the probes, distributions and Fz_pressure read the pressure on the
+                        face: "fluid" (the fluid's Shepard pressure ``probe_offset`` outside it)
+                        or "reaction" (the wall model's force on the body per face length,
+                        ``slamsph.surface``)
     distribution_times  times of pressure distributions and free surfaces (s); empty = the
                         seed's time for 30/45 deg plus the times the Wagner spray root reaches
                         30, 50, 70 and 90% of the knuckle height
@@ -104,6 +108,7 @@ class WedgeEntry(EntryMotion, Case):
     probes_s: tuple[float, ...] = (0.02, 0.09)
     probe_offset: float = 0.0
     probe_footprint: float = 0.0
+    pressure_readout: str = "fluid"
     distribution_times: tuple[float, ...] = ()
     root_thickness: float = 0.0
     n_face_points: int = 60
@@ -127,6 +132,7 @@ class WedgeEntry(EntryMotion, Case):
         _check_positive("probe_offset", self.probe_offset, allow_zero=True)
         _check_positive("probe_footprint", self.probe_footprint, allow_zero=True)
         _check_positive("root_thickness", self.root_thickness, allow_zero=True)
+        _check_choice("pressure_readout", self.pressure_readout, READOUTS)
         if self.depth >= self.tank_height:
             raise ConfigError(f"depth = {self.depth} m must be below tank_height = {self.tank_height} m")
         if self.breadth >= self.tank_width:
@@ -288,7 +294,7 @@ class WedgeEntry(EntryMotion, Case):
             "cog": list(self.cog_body), "moment_about": "the centre of gravity cog",
             "impact_time": self.impact_time(),
             "probe_offset": self.offset, "probe_footprint": self.probe_footprint,
-            "root_thickness": self.root_thick,
+            "pressure_readout": self.pressure_readout, "root_thickness": self.root_thick,
         }
 
     def summary_extra(self, run_dir, sim):

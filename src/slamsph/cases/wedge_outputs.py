@@ -14,12 +14,19 @@ import numpy as np
 
 from ..io.files import CsvLog
 from .entry import probe_columns
-from ..surface import (face_pressure, free_surface, integrate_face_force, integrate_face_moment,
-                       spray_root, wetted)
+from ..surface import (face_side, free_surface, integrate_face_force, integrate_face_moment,
+                       spray_root, surface_pressure, wetted)
 
 #: the face counts as wet next to the apex when the water touches it within this arc length
 #: of the apex (in dx; ``surface.wetted`` at s = dx/2 looks from 0 to 3.5 dx)
 APEX_WET_S = 0.5
+
+
+def faces_pressure(sim, case, faces, s, *, footprint: float = 0.0) -> list[np.ndarray]:
+    """The pressure (Pa) at arc lengths s of each face, read as the case's ``pressure_readout``
+    says (``slamsph.surface``)."""
+    return surface_pressure(sim, [face_side(f) for f in faces], [s] * len(faces),
+                            readout=case.pressure_readout, offset=case.offset, footprint=footprint)
 
 
 def _face_angle(face) -> float:
@@ -37,11 +44,8 @@ class WedgeProbes:
     def sample(self, sim):
         c = self.case
         faces = c.faces_now(sim)[:1 if c.symmetric else 2]
-        out = []
-        for face in faces:
-            out += [float(v) for v in face_pressure(sim, face, np.asarray(c.probes_s), offset=c.offset,
-                                                    footprint=c.probe_footprint)]
-        return out
+        ps = faces_pressure(sim, c, faces, np.asarray(c.probes_s, float), footprint=c.probe_footprint)
+        return [float(v) for p in ps for v in p]
 
 
 class WedgeForce:
@@ -63,8 +67,7 @@ class WedgeForce:
         fxp = fzp = mzp = 0.0
         faces = c.faces_now(sim)[:1] if c.symmetric else c.faces_now(sim)
         g = c.cog_now(sim)
-        for face in faces:
-            p = face_pressure(sim, face, s, offset=c.offset)
+        for face, p in zip(faces, faces_pressure(sim, c, faces, s)):
             ax, az = integrate_face_force(s, p, face)
             fxp += ax
             fzp += az
@@ -144,8 +147,11 @@ class SnapshotWriter:
         sim.update_cells()
         s = np.linspace(0.0, c.face_length, c.n_face_points)
         right, left = c.faces_now(sim)
-        pr = face_pressure(sim, right, s, offset=c.offset)
-        pl = np.full_like(pr, np.nan) if c.symmetric else face_pressure(sim, left, s, offset=c.offset)
+        if c.symmetric:
+            pr = faces_pressure(sim, c, [right], s)[0]
+            pl = np.full_like(pr, np.nan)
+        else:
+            pr, pl = faces_pressure(sim, c, [right, left], s)
         both = np.vstack([pr, pl])
         n_wet = np.sum(np.isfinite(both), axis=0)
         p = np.where(n_wet > 0, np.nansum(both, axis=0) / np.maximum(n_wet, 1), np.nan)

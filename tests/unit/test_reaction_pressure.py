@@ -1,0 +1,103 @@
+"""The face pressure from the body's reaction (``slamsph.surface.reaction_pressure``): the loads
+of the fluid particles on the body, carried to the nearest surface point and spread along it
+with the 1D cubic spline (a point) or summed over a sensor's footprint. Checked on synthetic
+loads, where the answer is known: a uniform load per length reads back as that pressure (the
+ends of the surface included), its integral is the total load, a footprint reads the load on it
+over its length, and each load goes to the nearest of several sides only."""
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from slamsph import surface
+from slamsph.state import BODY, FLUID
+from slamsph.surface import Face, _cubic_1d, _cubic_1d_integral, face_side, reaction_pressure
+
+DX = 0.01
+H = 1.3 * DX
+
+
+def _sim(x, y, fx, fy):
+    """A stand-in for a Simulation holding fluid particles of unit mass whose body shares are
+    -(fx, fy) (so that their loads on the body are (fx, fy)), and one body particle."""
+    n = x.size + 1
+    kind = np.full(n, FLUID)
+    kind[-1] = BODY
+    pad = lambda a, v=0.0: np.append(np.asarray(a, float), v)
+    particles = SimpleNamespace(x=pad(x), y=pad(y, -1.0), m=np.ones(n), kind=kind)
+    work = SimpleNamespace(fbx=-pad(fx), fby=-pad(fy))
+    return SimpleNamespace(n_real=n, particles=particles, work=work, dx=DX, h=H,
+                           scheme=SimpleNamespace(kernel=SimpleNamespace(support=2.0)))
+
+
+@pytest.fixture(autouse=True)
+def all_wet(monkeypatch):
+    """The wet rule needs a cell list of real particles (tested with the wedge runs); here
+    every point is wet."""
+    monkeypatch.setattr(surface, "wetted", lambda sim, points_at, s, s_max: np.ones(np.size(s), bool))
+
+
+FLOOR = Face(x0=0.0, y0=0.0, tx=1.0, ty=0.0, nx=0.0, ny=1.0, length=0.5)  # fluid above y = 0
+
+
+def test_the_1d_kernel_has_unit_integral_and_its_integral_is_exact():
+    q = np.linspace(-2.5, 2.5, 500001)
+    w = _cubic_1d(q)
+    assert np.trapezoid(w, q) == pytest.approx(1.0, abs=1e-9)
+    assert np.allclose(np.cumsum(w) * (q[1] - q[0]), _cubic_1d_integral(q), atol=2e-5)
+    assert _cubic_1d_integral(np.array([-2.0, 0.0, 2.0])) == pytest.approx([0.0, 0.5, 1.0])
+
+
+def test_a_uniform_load_reads_back_as_its_pressure_to_the_ends():
+    """Loads of p0 dx every dx along the floor, one row dx/2 above it: p = p0 everywhere, at the
+    ends too (the kernel's cut at an end is renormalised), and the integral is the total load."""
+    p0 = 5000.0
+    xs = np.arange(0.5 * DX, FLOOR.length, DX)
+    sim = _sim(xs, np.full(xs.size, 0.5 * DX), np.zeros(xs.size), np.full(xs.size, -p0 * DX))
+    s = np.linspace(0.0, FLOOR.length, 201)
+    (p,) = reaction_pressure(sim, [face_side(FLOOR)], [s], footprint=0.0)
+    assert np.allclose(p, p0, rtol=0.03)
+    assert np.trapezoid(p, s) == pytest.approx(p0 * DX * xs.size, rel=0.01)
+
+
+def test_the_load_away_from_the_face_and_tangential_loads_do_not_count():
+    xs = np.arange(0.5 * DX, FLOOR.length, DX)
+    far = _sim(xs, np.full(xs.size, 5 * H), np.zeros(xs.size), np.full(xs.size, -1.0))
+    (p,) = reaction_pressure(far, [face_side(FLOOR)], [np.array([0.25])], footprint=0.0)
+    assert p[0] == 0.0
+    shear = _sim(xs, np.full(xs.size, 0.5 * DX), np.full(xs.size, 3.0), np.zeros(xs.size))
+    (p,) = reaction_pressure(shear, [face_side(FLOOR)], [np.array([0.25])], footprint=0.0)
+    assert p[0] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_a_footprint_reads_the_load_on_it_over_its_length():
+    """Two loads inside a 4 cm sensor and one outside: the reading is their sum over 4 cm; a
+    sensor over the end of the face divides by the length it covers."""
+    x = np.array([0.100, 0.115, 0.130, 0.490])
+    q = np.array([30.0, 50.0, 70.0, 11.0])
+    sim = _sim(x, np.full(x.size, 0.5 * DX), np.zeros(x.size), -q)
+    (p,) = reaction_pressure(sim, [face_side(FLOOR)], [np.array([0.11, 0.49])], footprint=0.04)
+    assert p[0] == pytest.approx((30.0 + 50.0) / 0.04)
+    assert p[1] == pytest.approx(11.0 / 0.03)  # [0.47, 0.5]: 3 cm of it lie on the face
+
+
+def test_each_load_goes_to_the_nearest_side_only():
+    """The two faces of a wedge of 30 deg deadrise meeting at an apex: loads along each face's
+    normal go to that face, and the sum over both sides is the total normal load."""
+    beta = np.radians(30.0)
+    right = Face(0.0, 0.0, np.cos(beta), np.sin(beta), np.sin(beta), -np.cos(beta), 0.2)
+    left = Face(0.0, 0.0, -np.cos(beta), np.sin(beta), -np.sin(beta), -np.cos(beta), 0.2)
+    s_load = np.arange(0.05, 0.15, DX)
+    px, py = right.points(s_load, 0.5 * DX)
+    qx, qy = left.points(s_load, 0.5 * DX)
+    f = 2.0
+    sim = _sim(np.concatenate([px, qx]), np.concatenate([py, qy]),
+               np.concatenate([np.full(s_load.size, -f * right.nx), np.full(s_load.size, -3 * f * left.nx)]),
+               np.concatenate([np.full(s_load.size, -f * right.ny), np.full(s_load.size, -3 * f * left.ny)]))
+    s = np.linspace(0.0, 0.2, 401)
+    pr, pl = reaction_pressure(sim, [face_side(right), face_side(left)], [s, s], footprint=0.0)
+    assert np.trapezoid(pr, s) == pytest.approx(f * s_load.size, rel=1e-3)
+    assert np.trapezoid(pl, s) == pytest.approx(3 * f * s_load.size, rel=1e-3)
+    mid = (s > 0.07) & (s < 0.13)
+    assert np.allclose(pr[mid], f / DX, rtol=0.02) and np.allclose(pl[mid], 3 * f / DX, rtol=0.02)
