@@ -159,6 +159,26 @@ def loads_case(text: str, *, source: str = "case file", preset: str | None = Non
     return case_from_dict(data, source=source)
 
 
+def loads_saved_case(text: str, *, source: str = "the saved configuration"):
+    """A configuration slamsph wrote (a run folder's config.toml, a checkpoint's), which names
+    every field: a field it lacks was added since, and takes the value the case class's
+    ``FORMER_DEFAULTS`` gives (the behaviour of the code that wrote it), not today's default."""
+    from .cases import case_class
+
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{source} is not valid TOML: {exc}") from None
+    if isinstance(data.get("case"), str):
+        try:
+            cls = case_class(data["case"])
+        except Exception:
+            cls = None
+        for key, value in getattr(cls, "FORMER_DEFAULTS", {}).items():
+            data.setdefault(key, value)
+    return case_from_dict(data, source=source)
+
+
 def load_case_file(path: str | Path, *, preset: str | None = None):
     path = Path(path)
     try:

@@ -71,7 +71,7 @@ def _add_run(sub):
 
 def _load_case(args):
     """The case the run command describes: a case file or a built-in name, then the flags."""
-    from .casefile import load_case_file, looks_like_file
+    from .casefile import load_case_file, loads_saved_case, looks_like_file
     from .cases import make_case
     from .overrides import apply_overrides, set_field
 
@@ -95,7 +95,7 @@ def _load_case(args):
         path = Path(args.resume) / "config.toml"
         if not path.is_file():
             raise ConfigError(f"--resume {args.resume}: not a run folder (no config.toml)")
-        case = load_case_file(path)
+        case = loads_saved_case(path.read_text(encoding="utf-8"), source=str(path))
     elif looks_like_file(args.case):
         case = load_case_file(args.case, preset=args.preset)
     else:

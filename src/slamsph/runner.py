@@ -110,11 +110,12 @@ def output_hooks(case) -> list:
 def same_configuration(saved_text: str, case) -> bool:
     """Whether a saved configuration (a run folder's config.toml, a checkpoint's) describes
     ``case``: compared as case objects, so that a folder written before a field was added (and
-    which therefore lacks it) still matches when the new field's default keeps the old behaviour."""
-    from .casefile import loads_case
+    which therefore lacks it) still matches when the new field's default keeps the old behaviour,
+    and reads as the old behaviour where the default has changed (``casefile.loads_saved_case``)."""
+    from .casefile import loads_saved_case
 
     try:
-        return loads_case(saved_text) == case
+        return loads_saved_case(saved_text) == case
     except Exception:  # unreadable, or a field this version does not know
         return False
 
@@ -134,10 +135,10 @@ def has_checkpoint_of(run_dir, case) -> bool:
 def check_resume_config(case, saved_text: str):
     """A resumed run may change t_end, output.* and max_out_fraction (a limit that stops the run,
     not physics), nothing that would change the physics; returns the saved case."""
-    from .casefile import loads_case
+    from .casefile import loads_saved_case
     from .config import ConfigError
 
-    saved = loads_case(saved_text, source="the checkpoint's configuration")
+    saved = loads_saved_case(saved_text, source="the checkpoint's configuration")
     if type(saved) is not type(case):
         raise ConfigError(f"case = {case.name!r} does not match the checkpoint's case {saved.name!r}")
     same = dataclasses.replace(case, t_end=saved.t_end, output=saved.output,

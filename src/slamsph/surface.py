@@ -26,15 +26,17 @@ Face pressure from the body's reaction (``readout = "reaction"``)
     body particles, F_i = -m_i fb_i (the reaction of its pair forces with them, the same forces
     whose sum is the body force, ``Simulation.body_force``), is carried to the nearest point of
     the surface, arc length s_i, as a load per unit width q_i = -F_i . n_i (n the unit outward
-    normal there). The pressure is the load per length along the surface: with a sensor
-    ``footprint`` L, the load on [s - L/2, s + L/2] divided by L (what a transducer of that size
-    reads: the force on its face over its area); as a point reading (no footprint), the loads
-    smoothed along the surface with the 1D cubic spline of the scheme's h,
-    p(s) = sum_i q_i W1(s - s_i) / int W1, the integral taken over the surface (a reading at an
-    end of it, the apex of a half wedge, is not halved). Integrated along the surface it gives
-    back the normal part of the body force, whatever the resolution; the fluid read-out a
-    distance ``offset`` outside the face (above) integrated to 2-8% below it on the 30 deg wedge
-    (issue 19). Dry points read NaN by the same rule as the fluid read-out.
+    normal there). The pressure is the load per length along the surface, smoothed along it
+    with the 1D cubic spline W1 of smoothing length ``REACTION_SMOOTHING`` x the scheme's h,
+    p(s) = sum_i q_i W1(s - s_i), each load mirrored about the ends of the surface (the part of
+    its kernel beyond an end folds back: a reading at the apex of a half wedge is not halved,
+    and no load is lost). Integrated along the surface it gives back the normal loads, whatever
+    the resolution (the fluid read-out a
+    distance ``offset`` outside the face, above, integrated to 2-8% below it on the 30 deg
+    wedge; issue 19). With a sensor ``footprint``, the mean of the point readings over it, as
+    for the fluid read-out (a sharp-edged sum of the loads on the footprint flickers as
+    particles cross its edges: a 2 cm probe of 4 mm on the 30 deg wedge at dx = 1.6 mm had a
+    noise of 19% of cp_max). Dry points read NaN by the same rule as the fluid read-out.
 Wetted length (spray root)
     Along the face, at points a distance ``offset`` outside it, the fluid thickness measured
     along the outward normal (the distance to where the fill fraction falls below 1/2). The
@@ -197,6 +199,12 @@ def integrate_face_moment(s: np.ndarray, p: np.ndarray, face: Face, about: tuple
 #: the ways of reading the pressure on a body (module docstring): the fluid's pressure next to
 #: the face, or the reaction of the wall model's pair forces per length of the face
 READOUTS = ("fluid", "reaction")
+#: the smoothing length of the reaction's point reading along the surface, in the scheme's h:
+#: measured on the 30 deg wedge at dx = 1.6 mm, default scheme (issue 19; single snapshots), 1 h
+#: left the loads of single particles in it (2 cm probe noise 13% of cp_max, cp_max +85% in the
+#: worst snapshot), 2 h gave noise 3.5%, cp_max error 11.7% mean, RMS 10.7%, 3 h noise 2.2% but
+#: a cp_max error of 15% (the peak at the spray root smeared)
+REACTION_SMOOTHING = 2.0
 
 
 @dataclass(frozen=True)
@@ -226,15 +234,6 @@ def _cubic_1d(q: np.ndarray) -> np.ndarray:
     a = np.abs(q)
     return (2.0 / 3.0) * np.where(a < 1.0, 1.0 - 1.5 * a * a + 0.75 * a ** 3,
                                   np.where(a < 2.0, 0.25 * (2.0 - a) ** 3, 0.0))
-
-
-def _cubic_1d_integral(q: np.ndarray) -> np.ndarray:
-    """int_{-2}^{q} of ``_cubic_1d`` (0 below -2, 1 above 2)."""
-    a = np.minimum(np.abs(q), 2.0)
-    inner = a - 0.5 * a ** 3 + 0.1875 * a ** 4  # int_0^a (1 - 1.5 t^2 + 0.75 t^3) dt, a <= 1
-    outer = 0.75 - (2.0 - a) ** 4 / 16.0  # int_0^1 + int_1^a 0.25 (2 - t)^3 dt, 1 <= a <= 2
-    half = (2.0 / 3.0) * np.where(a < 1.0, inner, outer)  # int_0^a, 1/2 at a = 2
-    return 0.5 + np.sign(q) * half
 
 
 def _assign_loads(sim, sides, loads: BodyLoads, reach: float):
@@ -271,28 +270,28 @@ def _assign_loads(sim, sides, loads: BodyLoads, reach: float):
 def reaction_pressure(sim, sides, s_list, *, footprint: float) -> list[np.ndarray]:
     """Pressure (Pa) from the body's reaction (module docstring) at the arc lengths ``s_list[k]``
     of each side k; ``sides`` are (points_at, s_max), ``points_at(s)`` as in ``sensor_pressure``.
-    A point (``footprint`` 0) reads NaN where dry, a sensor only while all of it is dry."""
-    h = sim.h
+    A point (``footprint`` 0) reads NaN where dry; a sensor reads the mean of the point readings
+    over its footprint (points dx/4 apart, clipped to the side), its dry part at 0, NaN only while
+    all of it is dry."""
     support = sim.scheme.kernel.support
-    assigned = _assign_loads(sim, sides, body_loads(sim), reach=support * h + sim.dx)
+    assigned = _assign_loads(sim, sides, body_loads(sim), reach=support * sim.h + sim.dx)
+    h = REACTION_SMOOTHING * sim.h
+    n_sub = 1 if footprint <= 0 else int(math.ceil(footprint / (0.25 * sim.dx))) + 1
+    u = np.linspace(-0.5 * footprint, 0.5 * footprint, n_sub) if n_sub > 1 else np.zeros(1)
     out = []
     for (points_at, s_max), (si, qi), s in zip(sides, assigned, s_list):
         s = np.atleast_1d(np.asarray(s, float))
-        if footprint > 0.0:
-            lo = np.clip(s - 0.5 * footprint, 0.0, s_max)
-            hi = np.clip(s + 0.5 * footprint, 0.0, s_max)
-            inside = (si[None, :] >= lo[:, None]) & (si[None, :] < hi[:, None])
-            p = (inside * qi[None, :]).sum(axis=1) / np.maximum(hi - lo, 1e-300)
-            n_sub = int(math.ceil(footprint / (0.25 * sim.dx))) + 1
-            u = np.linspace(-0.5 * footprint, 0.5 * footprint, n_sub)
-            ss = np.clip(s[:, None] + u[None, :], 0.0, s_max).ravel()
-            wet = wetted(sim, points_at, ss, s_max=s_max).reshape(s.size, n_sub).any(axis=1)
-        else:
-            w = _cubic_1d((s[:, None] - si[None, :]) / h) / h
-            norm = _cubic_1d_integral((s_max - s) / h) - _cubic_1d_integral((0.0 - s) / h)
-            p = (w * qi[None, :]).sum(axis=1) / norm
-            wet = wetted(sim, points_at, s, s_max=s_max)
-        out.append(np.where(wet, p, np.nan))
+        ss = np.clip(s[:, None] + u[None, :], 0.0, s_max).ravel()
+        d = ss[:, None] - si[None, :]
+        # the loads mirrored about both ends of the side: the part of a load's kernel beyond an
+        # end folds back onto the side, so that the integral keeps every load (and a uniform
+        # load still reads uniform up to the ends)
+        w = _cubic_1d(d / h) + _cubic_1d((ss[:, None] + si[None, :]) / h) \
+            + _cubic_1d((ss[:, None] - (2.0 * s_max - si[None, :])) / h)
+        p = (w * qi[None, :]).sum(axis=1) / h
+        p = np.where(wetted(sim, points_at, ss, s_max=s_max), p, np.nan).reshape(s.size, n_sub)
+        wet = np.isfinite(p)
+        out.append(np.where(wet.any(axis=1), np.where(wet, p, 0.0).mean(axis=1), np.nan))
     return out
 
 

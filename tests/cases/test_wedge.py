@@ -115,21 +115,21 @@ def test_spray_root_follows_the_similarity_solution(coarse_runs):
 
 
 def test_boundary_force_matches_integrated_face_pressure(coarse_runs):
-    """The reaction force on the body particles (reported as Fz) and the fluid pressure next to
-    the faces, integrated over both faces, are two estimates of the same force. Measured on
-    30 deg their 4 ms averages differ by +49% at dx = 5 mm and by +7..+30% at dx = 4 mm; on
-    45 deg by -17% at dx = 5 mm, where only ~6 particle spacings of the face are wet at
-    tau = 6-10 ms. The face pressure is sampled 1 dx outside the face, inside the repulsive layer
-    of the dynamic boundary, and is noisy in space and time. The test holds them to what a
-    5 mm run can show: within a factor 1.6 of each other either way, and both growing with
-    penetration."""
+    """The reaction force on the body particles (reported as Fz) and the face pressure of the
+    default read-out (the same reactions per face length, ``slamsph.surface``), integrated over
+    both faces where they are wet, are two estimates of the same force. At dx = 5 mm the integral
+    is 4-16% short of Fz (measured over tau = 4-14 ms, 30 and 45 deg): it keeps only the normal
+    part of each load, and near the apex the loads point up, 45 deg off the face's normal (7% at
+    45 deg, tau = 7.5 ms); and the wet rule drops the loads at the edge of the wetted face (6%).
+    The test holds them within 25% of each other, and both growing with penetration."""
     for beta, (case, d) in coarse_runs.items():
+        assert case.pressure_readout == "reaction"
         fr = read_csv(d / "force.csv")
         means = []
         for lo in (0.006, 0.010):
             sel = (fr["tau"] > lo) & (fr["tau"] < lo + 0.004)
             a, b = np.mean(fr["Fz"][sel]), np.mean(fr["Fz_pressure"][sel])
-            assert 1 / 1.6 < b / a < 1.6, (beta, lo, a, b)
+            assert abs(b / a - 1) < 0.25, (beta, lo, a, b)
             means.append((a, b))
         assert means[1][0] > means[0][0] and means[1][1] > means[0][1]
 

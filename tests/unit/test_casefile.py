@@ -95,3 +95,24 @@ def test_every_field_is_documented_with_its_meaning():
         docs = field_docs(cls)
         missing = [f.name for f in dataclasses.fields(cls) if f.name not in docs]
         assert not missing, f"{cls.__name__}: fields without a docstring line: {missing}"
+
+
+def test_a_saved_configuration_without_a_field_whose_default_changed_reads_as_its_former_default():
+    """A run folder written before ``pressure_readout`` existed read the fluid's pressure next to
+    the face: its config.toml must not pass for a run of today's default (the reaction read-out),
+    or validate and sweeps would reuse it as one, and --resume would continue it with another
+    read-out (``casefile.loads_saved_case``, ``WedgeEntry.FORMER_DEFAULTS``)."""
+    from slamsph.cases import SectionEntry, WedgeEntry
+    from slamsph.casefile import loads_saved_case
+    from slamsph.runner import case_config_text, same_configuration
+
+    for case in (WedgeEntry(dx=0.005), SectionEntry()):
+        assert case.pressure_readout == "reaction"
+        text = case_config_text(case)
+        old = "\n".join(line for line in text.splitlines() if not line.startswith("pressure_readout"))
+        assert old != text
+        assert loads_saved_case(old).pressure_readout == "fluid"
+        assert loads_case(old).pressure_readout == "reaction"  # a user's case file: today's default
+        assert not same_configuration(old, case)
+        assert same_configuration(old, dataclasses.replace(case, pressure_readout="fluid"))
+        assert same_configuration(text, case)

@@ -12,7 +12,7 @@ import pytest
 
 from slamsph import surface
 from slamsph.state import BODY, FLUID
-from slamsph.surface import Face, _cubic_1d, _cubic_1d_integral, face_side, reaction_pressure
+from slamsph.surface import Face, _cubic_1d, face_side, reaction_pressure
 
 DX = 0.01
 H = 1.3 * DX
@@ -41,12 +41,21 @@ def all_wet(monkeypatch):
 FLOOR = Face(x0=0.0, y0=0.0, tx=1.0, ty=0.0, nx=0.0, ny=1.0, length=0.5)  # fluid above y = 0
 
 
-def test_the_1d_kernel_has_unit_integral_and_its_integral_is_exact():
+def test_the_1d_kernel_has_unit_integral():
     q = np.linspace(-2.5, 2.5, 500001)
-    w = _cubic_1d(q)
-    assert np.trapezoid(w, q) == pytest.approx(1.0, abs=1e-9)
-    assert np.allclose(np.cumsum(w) * (q[1] - q[0]), _cubic_1d_integral(q), atol=2e-5)
-    assert _cubic_1d_integral(np.array([-2.0, 0.0, 2.0])) == pytest.approx([0.0, 0.5, 1.0])
+    assert np.trapezoid(_cubic_1d(q), q) == pytest.approx(1.0, abs=1e-9)
+    assert _cubic_1d(np.array([2.0, -2.5])) == pytest.approx([0.0, 0.0])
+
+
+@pytest.mark.parametrize("s_load", [0.002, 0.02, 0.25, 0.49])
+def test_a_load_near_an_end_keeps_its_whole_integral(s_load):
+    """A single load of 7 N/m, at or near an end of the face: mirrored about the end, none of it
+    is lost (a kernel renormalised at the end instead lost up to a quarter of a load at the apex,
+    and the integrated face pressure fell 5-20% short of the body force on coarse wedges)."""
+    sim = _sim(np.array([s_load]), np.array([0.5 * DX]), np.zeros(1), np.array([-7.0]))
+    s = np.linspace(0.0, FLOOR.length, 5001)
+    (p,) = reaction_pressure(sim, [face_side(FLOOR)], [s], footprint=0.0)
+    assert np.trapezoid(p, s) == pytest.approx(7.0, rel=1e-3)
 
 
 def test_a_uniform_load_reads_back_as_its_pressure_to_the_ends():
@@ -71,33 +80,44 @@ def test_the_load_away_from_the_face_and_tangential_loads_do_not_count():
     assert p[0] == pytest.approx(0.0, abs=1e-9)
 
 
-def test_a_footprint_reads_the_load_on_it_over_its_length():
-    """Two loads inside a 4 cm sensor and one outside: the reading is their sum over 4 cm; a
-    sensor over the end of the face divides by the length it covers."""
-    x = np.array([0.100, 0.115, 0.130, 0.490])
-    q = np.array([30.0, 50.0, 70.0, 11.0])
-    sim = _sim(x, np.full(x.size, 0.5 * DX), np.zeros(x.size), -q)
-    (p,) = reaction_pressure(sim, [face_side(FLOOR)], [np.array([0.11, 0.49])], footprint=0.04)
-    assert p[0] == pytest.approx((30.0 + 50.0) / 0.04)
-    assert p[1] == pytest.approx(11.0 / 0.03)  # [0.47, 0.5]: 3 cm of it lie on the face
+def test_a_footprint_reads_the_mean_of_the_point_readings_over_it():
+    """A uniform load under a 4 cm sensor reads its pressure; over the end of the face too (the
+    footprint is clipped to the face); and the mean of the point readings over it."""
+    p0 = 3000.0
+    xs = np.arange(0.5 * DX, FLOOR.length, DX)
+    sim = _sim(xs, np.full(xs.size, 0.5 * DX), np.zeros(xs.size), np.full(xs.size, -p0 * DX))
+    (p,) = reaction_pressure(sim, [face_side(FLOOR)], [np.array([0.25, 0.49])], footprint=0.04)
+    assert np.allclose(p, p0, rtol=0.01)
+    (point,) = reaction_pressure(sim, [face_side(FLOOR)], [np.linspace(0.23, 0.27, 17)], footprint=0.0)
+    assert p[0] == pytest.approx(point.mean(), rel=1e-9)
+
+
+def test_a_dry_sensor_reads_nan_and_a_half_dry_one_counts_its_dry_part_as_zero(monkeypatch):
+    p0 = 3000.0
+    xs = np.arange(0.5 * DX, FLOOR.length, DX)
+    sim = _sim(xs, np.full(xs.size, 0.5 * DX), np.zeros(xs.size), np.full(xs.size, -p0 * DX))
+    monkeypatch.setattr(surface, "wetted", lambda sim, points_at, s, s_max: np.asarray(s) < 0.25)  # wet below 0.25
+    (p,) = reaction_pressure(sim, [face_side(FLOOR)], [np.array([0.25, 0.4, 0.1])], footprint=0.04)
+    # 8 of the 17 points dx/4 apart over [0.23, 0.27] lie below 0.25
+    assert p[0] == pytest.approx(8 / 17 * p0, rel=0.01) and np.isnan(p[1]) and p[2] == pytest.approx(p0, rel=0.01)
 
 
 def test_each_load_goes_to_the_nearest_side_only():
     """The two faces of a wedge of 30 deg deadrise meeting at an apex: loads along each face's
     normal go to that face, and the sum over both sides is the total normal load."""
     beta = np.radians(30.0)
-    right = Face(0.0, 0.0, np.cos(beta), np.sin(beta), np.sin(beta), -np.cos(beta), 0.2)
-    left = Face(0.0, 0.0, -np.cos(beta), np.sin(beta), -np.sin(beta), -np.cos(beta), 0.2)
-    s_load = np.arange(0.05, 0.15, DX)
+    right = Face(0.0, 0.0, np.cos(beta), np.sin(beta), np.sin(beta), -np.cos(beta), 0.3)
+    left = Face(0.0, 0.0, -np.cos(beta), np.sin(beta), -np.sin(beta), -np.cos(beta), 0.3)
+    s_load = np.arange(0.07, 0.23, DX)  # two kernel supports (5.2 cm) and more from the ends
     px, py = right.points(s_load, 0.5 * DX)
     qx, qy = left.points(s_load, 0.5 * DX)
     f = 2.0
     sim = _sim(np.concatenate([px, qx]), np.concatenate([py, qy]),
                np.concatenate([np.full(s_load.size, -f * right.nx), np.full(s_load.size, -3 * f * left.nx)]),
                np.concatenate([np.full(s_load.size, -f * right.ny), np.full(s_load.size, -3 * f * left.ny)]))
-    s = np.linspace(0.0, 0.2, 401)
+    s = np.linspace(0.0, 0.3, 601)
     pr, pl = reaction_pressure(sim, [face_side(right), face_side(left)], [s, s], footprint=0.0)
     assert np.trapezoid(pr, s) == pytest.approx(f * s_load.size, rel=1e-3)
     assert np.trapezoid(pl, s) == pytest.approx(3 * f * s_load.size, rel=1e-3)
-    mid = (s > 0.07) & (s < 0.13)
+    mid = (s > 0.125) & (s < 0.175)  # a kernel support (5.2 cm) from the loads' ends
     assert np.allclose(pr[mid], f / DX, rtol=0.02) and np.allclose(pl[mid], 3 * f / DX, rtol=0.02)

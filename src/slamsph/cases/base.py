@@ -39,6 +39,10 @@ class Case:
     """
 
     name: ClassVar[str] = "case"
+    #: fields whose default has changed, with the value a configuration that slamsph wrote
+    #: before the field existed stands for (the behaviour of the code that wrote it;
+    #: ``casefile.loads_saved_case``)
+    FORMER_DEFAULTS: ClassVar[dict] = {}
 
     dx: float = 0.01
     t_end: float = 1.0

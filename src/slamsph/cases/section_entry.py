@@ -8,8 +8,10 @@ parallel to its surface at the run's dx; its keel starts ``gap`` above the still
 tank's centre line. Probes are placed by arc length from the keel along the starboard side.
 
 Measurements (files in the run folder):
-  probes.csv    t, tau, p_s<s> (Pa): Shepard pressure of the fluid (over ``probe_footprint``) at ``probe_offset`` outside
-                the surface at arc length s from the keel (NaN while dry); moving with the body;
+  probes.csv    t, tau, p_s<s> (Pa): the pressure on the surface at arc length s from the keel,
+                read as ``pressure_readout`` says (default: the body's reaction per length;
+                or the fluid's Shepard pressure ``probe_offset`` outside it), over
+                ``probe_footprint``, NaN while dry; moving with the body;
                 in a full run also p_left_s<s>, at arc length s from the keel along the port
                 (left) side
   force.csv     t, tau, Fz (N/m, up positive; the whole section in a half-domain run),
@@ -39,10 +41,10 @@ from typing import ClassVar
 import numpy as np
 
 from ..bodies import BodySet, RigidBody, rotate
-from ..config import ConfigError, _check_positive, toml_value
+from ..config import ConfigError, _check_choice, _check_positive, toml_value
 from ..geometry import block, tank_walls, wall_layers
 from ..io.files import read_csv
-from ..surface import sensor_pressure
+from ..surface import READOUTS, surface_pressure
 from ..signals import CS_WINDOW, probe_peaks, smoothed_cs
 from ..state import BODY, FLUID, WALL
 from .base import Case, Setup, join_particles
@@ -73,6 +75,10 @@ class SectionEntry(EntryMotion, Case):
     probe_offset     distance of the probe points outside the surface, into the fluid (m); 0 = 1 dx
     probe_footprint  sensor size (m along the surface, like a transducer's diameter) over which a
                      probe averages the pressure, its dry part at 0 (``slamsph.surface``); 0 = a point
+    pressure_readout  how the probes and distributions read the pressure on the surface:
+                     "reaction" (the wall model's force on the body per length of surface) or
+                     "fluid" (the fluid's Shepard pressure ``probe_offset`` outside it;
+                     ``slamsph.surface``)
     symmetric        simulate the half x >= centre line with a mirror plane (the section must be
                      symmetric; forces are reported for the whole section)
     distribution_times  times (s) at which the pressure along each side is written
@@ -80,6 +86,8 @@ class SectionEntry(EntryMotion, Case):
     """
 
     name: ClassVar[str] = "section"
+    #: runs before the reaction read-out (issue 19) read the fluid's pressure next to the face
+    FORMER_DEFAULTS: ClassVar[dict] = {"pressure_readout": "fluid"}
 
     dx: float = 0.004
     t_end: float = 0.055
@@ -96,6 +104,7 @@ class SectionEntry(EntryMotion, Case):
     probes_s: tuple[float, ...] = (0.0, 0.05)
     probe_offset: float = 0.0
     probe_footprint: float = 0.0
+    pressure_readout: str = "reaction"
     symmetric: bool = False
     distribution_times: tuple[float, ...] = ()
 
@@ -116,6 +125,7 @@ class SectionEntry(EntryMotion, Case):
                               "would enter deck first")
         _check_positive("probe_offset", self.probe_offset, allow_zero=True)
         _check_positive("probe_footprint", self.probe_footprint, allow_zero=True)
+        _check_choice("pressure_readout", self.pressure_readout, READOUTS)
         self.validate_motion()
         sec = self.section
         if sec.breadth >= self.tank_width - 4 * self.dx:
@@ -229,6 +239,14 @@ class SectionEntry(EntryMotion, Case):
     def sides(self) -> list[tuple[str, float]]:
         return [("right", 1.0)] if self.symmetric else [("right", 1.0), ("left", -1.0)]
 
+    def sides_pressure(self, sim, s_list, *, footprint: float = 0.0) -> list[np.ndarray]:
+        """The pressure (Pa) at arc lengths ``s_list[k]`` from the keel of each side k (port:
+        clockwise; s_max half the perimeter), read as ``pressure_readout`` says."""
+        half = 0.5 * self.section.perimeter
+        sides = [(self.side_points(sim, sign), half) for _, sign in self.sides()]
+        return surface_pressure(sim, sides, s_list, readout=self.pressure_readout, offset=self.offset,
+                                footprint=footprint)
+
     def geometry(self):
         sec = self.section
         return {"shape": self.shape, "breadth": sec.breadth, "section_height": sec.height,
@@ -238,7 +256,7 @@ class SectionEntry(EntryMotion, Case):
                 "roll_rate": self.roll_rate, "inertia": self.inertia, "cog": list(self.cog_body),
                 "moment_about": "the centre of gravity cog",
                 "mass": self.mass, "impact_time": self.impact_time(), "probe_offset": self.offset,
-                "probe_footprint": self.probe_footprint}
+                "probe_footprint": self.probe_footprint, "pressure_readout": self.pressure_readout}
 
     def summary_extra(self, run_dir, sim):
         pr = read_csv(Path(run_dir) / "probes.csv")
@@ -277,13 +295,9 @@ class SectionProbes:
 
     def sample(self, sim):
         c = self.case
-        half = 0.5 * c.section.perimeter
-        out = []
-        for _, sign in c.sides():  # port: arc length s from the keel clockwise (s_max: half the perimeter)
-            p = sensor_pressure(sim, c.side_points(sim, sign), np.asarray(c.probes_s, float),
-                                offset=c.offset, footprint=c.probe_footprint, s_max=half)
-            out += [float(v) for v in p]
-        return out
+        s = np.asarray(c.probes_s, float)
+        ps = c.sides_pressure(sim, [s] * len(c.sides()), footprint=c.probe_footprint)
+        return [float(v) for p in ps for v in p]
 
 
 class SectionForce:
@@ -354,8 +368,8 @@ class SectionSnapshots:
             t_req = self.pending.pop(0)
             sim.update_cells()
             s = np.linspace(0.0, half, 100)
-            cols = {f"p_{side}": sensor_pressure(sim, c.side_points(sim, sign), s, offset=c.offset,
-                                                 footprint=0.0, s_max=half) for side, sign in c.sides()}
+            ps = c.sides_pressure(sim, [s] * len(c.sides()))
+            cols = {f"p_{side}": p for (side, _), p in zip(c.sides(), ps)}
             with CsvLog(Path(run_dir) / f"pressure_distribution_t{t_req:.4f}.csv", ["s", *cols]) as log:
                 for k in range(s.size):
                     log.write([s[k], *[v[k] for v in cols.values()]])

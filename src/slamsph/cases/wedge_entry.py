@@ -9,10 +9,12 @@ deadrise 30 deg, apex on the tank's centre line 0.01 m above the surface at t = 
 constant 2 m/s; pressure probes 2 cm and 9 cm from the apex along the right face.
 
 Measurements (files in the run folder):
-  probes.csv    t, tau, p_s<s> (Pa): Shepard pressure of the fluid at ``probe_offset``
-                outside the right face (default 1 dx), averaged over ``probe_footprint`` along
-                it, NaN while dry (``slamsph.surface``); the probes move with the wedge; in a
-                full run also p_left_s<s> at the same arc lengths on the left face
+  probes.csv    t, tau, p_s<s> (Pa): the face pressure at arc length s along the right face,
+                read as ``pressure_readout`` says (default: the body's reaction per face length;
+                or the Shepard pressure of the fluid ``probe_offset`` outside the face),
+                averaged over ``probe_footprint`` along it, NaN while dry (``slamsph.surface``);
+                the probes move with the wedge; in a full run also p_left_s<s> at the same arc
+                lengths on the left face
   force.csv     t, tau, Fz (N/m, up positive) from the boundary particles (reaction of the
                 pair forces on the fluid), Fz_pressure (the face pressure integrated over
                 both faces), Cs = Fz / (rho V^3 tau); in a full run also Fx (N/m, +x) and Mz
@@ -78,9 +80,9 @@ class WedgeEntry(EntryMotion, Case):
                         probe averages the pressure, its dry part at 0 (``slamsph.surface``);
                         0 = a point
     pressure_readout    how the probes, distributions and Fz_pressure read the pressure on the
-                        face: "fluid" (the fluid's Shepard pressure ``probe_offset`` outside it)
-                        or "reaction" (the wall model's force on the body per face length,
-                        ``slamsph.surface``)
+                        face: "reaction" (the wall model's force on the body per face length,
+                        smoothed along it) or "fluid" (the fluid's Shepard pressure
+                        ``probe_offset`` outside it; ``slamsph.surface``)
     distribution_times  times of pressure distributions and free surfaces (s); empty = the
                         seed's time for 30/45 deg plus the times the Wagner spray root reaches
                         30, 50, 70 and 90% of the knuckle height
@@ -93,6 +95,8 @@ class WedgeEntry(EntryMotion, Case):
     """
 
     name: ClassVar[str] = "wedge"
+    #: runs before the reaction read-out (issue 19) read the fluid's pressure next to the face
+    FORMER_DEFAULTS: ClassVar[dict] = {"pressure_readout": "fluid"}
 
     dx: float = 0.005
     t_end: float = 0.03
@@ -108,7 +112,7 @@ class WedgeEntry(EntryMotion, Case):
     probes_s: tuple[float, ...] = (0.02, 0.09)
     probe_offset: float = 0.0
     probe_footprint: float = 0.0
-    pressure_readout: str = "fluid"
+    pressure_readout: str = "reaction"
     distribution_times: tuple[float, ...] = ()
     root_thickness: float = 0.0
     n_face_points: int = 60

@@ -31,6 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .options import FLUID_READOUT
 from .times import WEDGE_AVG_HALF, WEDGE_AVG_SPACING, WEDGE_FRACTIONS, dx_tag
 from .times import r4 as _r4
 
@@ -71,7 +72,7 @@ def heeled_case(heel: float, u: float, dx: float):
     from ..cases import WedgeEntry
     from .options import DEFAULT_SCHEME
 
-    base = WedgeEntry(deadrise=ASYM_DEADRISE, heel=heel, horizontal_velocity=u, velocity=ASYM_V, dx=dx,
+    base = WedgeEntry(deadrise=ASYM_DEADRISE, pressure_readout=FLUID_READOUT, heel=heel, horizontal_velocity=u, velocity=ASYM_V, dx=dx,
                       n_face_points=80, scheme=DEFAULT_SCHEME)
     times = sorted({t for g in asym_time_groups(base) for t in g["times"]})
     return dataclasses.replace(base, distribution_times=tuple(times), t_end=_r4(times[-1] + 5e-4))
@@ -81,7 +82,7 @@ def roll_drop_case(dx: float):
     from ..cases import WedgeEntry
     from .options import DEFAULT_SCHEME
 
-    c = WedgeEntry(deadrise=ASYM_DEADRISE, heel=10.0, dx=dx, motion="free", mass=ROLL_MASS,
+    c = WedgeEntry(deadrise=ASYM_DEADRISE, pressure_readout=FLUID_READOUT, heel=10.0, dx=dx, motion="free", mass=ROLL_MASS,
                    inertia=ROLL_INERTIA, free_horizontal=True, velocity=ASYM_V, scheme=DEFAULT_SCHEME)
     return dataclasses.replace(c, t_end=_r4(c.impact_time() + ROLL_T_AFTER))
 
@@ -97,7 +98,7 @@ def exit_case(dx: float):
     t0 = _r4(ti + EXIT_ENTRY_S)
     t1 = _r4(t0 + EXIT_RAMP_S)
     out = t1 + (t0 - ti)       # the ramp is antisymmetric (no net travel): out as fast as in
-    return WedgeEntry(deadrise=ASYM_DEADRISE, dx=dx, symmetric=True, velocity=v, gap=0.01,
+    return WedgeEntry(deadrise=ASYM_DEADRISE, pressure_readout=FLUID_READOUT, dx=dx, symmetric=True, velocity=v, gap=0.01,
                       velocity_table_t=(0.0, t0, t1), velocity_table_v=(v, v, -v),
                       t_end=_r4(out + EXIT_AFTER_S), distribution_times=(t0, _r4(0.5 * (t0 + t1)), t1),
                       scheme=DEFAULT_SCHEME)

@@ -36,9 +36,9 @@ MODELS = ("similarity", "wagner", "von-karman")
 def drop_case(dx: float):
     from ..cases import WedgeEntry
     from ..theory.drop import free_fall
-    from .options import SEED_SCHEME
+    from .options import FLUID_READOUT, SEED_SCHEME
 
-    c = WedgeEntry(deadrise=DROP_DEADRISE, dx=dx, symmetric=True, motion="free", mass=DROP_MASS,
+    c = WedgeEntry(deadrise=DROP_DEADRISE, pressure_readout=FLUID_READOUT, dx=dx, symmetric=True, motion="free", mass=DROP_MASS,
                    velocity=DROP_V0, scheme=SEED_SCHEME)
     zeta_end = 0.9 * c.wedge_height / (0.5 * math.pi)
     w = free_fall(DROP_DEADRISE, mass=DROP_MASS, impact_speed=c.free_impact_speed(), t_end=0.1,

@@ -76,12 +76,12 @@ def add_ladder(plan, *, dx: float, dx_tag: str, wedge_case, angles=(30.0, 45.0),
     seed's main runs) reuses them. Quick mode runs three rungs only: the seed, the previous
     default and the default."""
     for rung in LADDER:
-        if quick and rung.tag not in ("seed", "fourtakas", "default"):
+        if quick and rung.tag not in ("seed", "fourtakas", "default"):  # default_fluid: full mode only
             continue
         keys = {}
         for beta in angles:
             keys[beta] = plan.add(f"ladder_{rung.tag}_wedge{beta:g}_dx{dx_tag}",
-                                  wedge_case(beta, dx, scheme=rung.scheme),
+                                  wedge_case(beta, dx, scheme=rung.scheme, pressure_readout=rung.readout),
                                   f"wedge {beta:g} deg, dx = {dx * 1000:g} mm, {rung.label}")
         plan.ladder.append((rung.tag, rung.label, keys))
 

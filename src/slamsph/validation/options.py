@@ -8,6 +8,7 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
+from ..cases import WedgeEntry
 from ..config import SchemeConfig
 
 #: the seed study's scheme, pinned: the validation runs keep it whatever the package default is
@@ -21,21 +22,35 @@ PREVIOUS_DEFAULT = SchemeConfig.named("fourtakas")
 assert PREVIOUS_DEFAULT == CANDIDATE_SCHEME
 
 
+#: the read-out of the runs measured before the reaction read-out became the default (issue 19):
+#: the seed, candidate, sensitivity, resolution, cylinder, drop and asymmetric runs and the
+#: ladder's other rungs keep it, so that their runs stand as measured; the default scheme's runs
+#: (the ladder's 'default' rung, its refinement) take the package default
+FLUID_READOUT = "fluid"
+
+
 @dataclass(frozen=True)
 class Rung:
-    """A scheme of the body-pressure ladder (``validation.ladder``): tag, label, the scheme."""
+    """A scheme of the body-pressure ladder (``validation.ladder``): tag, label, the scheme, and
+    the face-pressure read-out of its runs (``WedgeEntry.pressure_readout``)."""
 
     tag: str
     label: str
     scheme: SchemeConfig
+    readout: str = FLUID_READOUT
 
 
+#: the package's default read-out of the pressure on a body (``slamsph.surface``)
+DEFAULT_READOUT = WedgeEntry.pressure_readout
 #: the body-pressure ladder (issue 19): the seed, the previous default, each new option and
 #: their useful combinations; the rung tagged 'default' is the package default
 LADDER = (
     Rung("seed", "seed: MLS filter, dynamic boundaries", SEED_SCHEME),
     Rung("fourtakas", "previous default: Fourtakas diffusion", PREVIOUS_DEFAULT),
-    Rung("default", "default: Riemann solver (Zhang et al. 2017), dynamic boundaries", SchemeConfig()),
+    Rung("default", "default: Riemann solver (Zhang et al. 2017), dynamic boundaries, reaction read-out",
+         SchemeConfig(), DEFAULT_READOUT),
+    Rung("default_fluid", "default scheme, fluid read-out (the default before the reaction read-out)",
+         SchemeConfig()),
     Rung("riemann_adami", "Riemann solver, Adami wall pressure",
          SchemeConfig.seed(density_filter="none", diffusion="riemann", pressure="riemann", wall="adami")),
     Rung("riemann_adami_fs", "Riemann solver, Adami wall, free-slip mirrored velocity",

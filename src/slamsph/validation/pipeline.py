@@ -1,6 +1,7 @@
 """Run the validation plan into ``OUT/runs/<key>``, compute the metrics, write the report.
 
-Resumable: a run folder that already holds ``summary.json`` (a finished run, stable or not) is
+Resumable (and ``--report-only`` reports a finished run only where its configuration is the
+plan's: "stale" otherwise): a run folder that already holds ``summary.json`` (a finished run, stable or not) is
 not run again (unless the summary says the run was interrupted or stopped and its checkpoint is
 there: then it continues), provided its ``config.toml`` is the configuration the plan asks for (otherwise
 the pipeline stops and says so, rather than mixing configurations). A run folder without
@@ -22,13 +23,17 @@ from ..simulation import InstabilityError
 from .plan import build_plan
 
 
+def _same_config(run_dir: Path, case) -> bool:
+    path = run_dir / "config.toml"
+    return path.exists() and same_configuration(path.read_text(encoding="utf-8"), case)
+
+
 def run_one(spec, run_dir: Path, *, quiet: bool, log) -> dict:
     """Run one spec unless its folder is complete; returns its record for the report."""
     summary_path = run_dir / "summary.json"
     rec = {"key": spec.key, "label": spec.label, "run_dir": str(run_dir), "case": spec.case.name}
     if summary_path.exists():
-        have = (run_dir / "config.toml").read_text(encoding="utf-8") if (run_dir / "config.toml").exists() else ""
-        if not same_configuration(have, spec.case):
+        if not _same_config(run_dir, spec.case):
             raise ConfigError(f"run folder {run_dir} holds a finished run with a different configuration; "
                               f"remove it or validate into another --out")
         summary = json.loads(summary_path.read_text(encoding="utf-8"))
@@ -79,7 +84,9 @@ def run_validation(out, *, quick: bool = False, quiet: bool = True, only: list[s
         if report_only or not selected:
             rec = {"key": key, "label": spec.label, "run_dir": str(run_dir), "case": spec.case.name,
                    "resumed": True}
-            if (run_dir / "summary.json").exists():
+            if (run_dir / "summary.json").exists() and not _same_config(run_dir, spec.case):
+                rec["error"] = "stale: its folder holds a run of another configuration (not reported)"
+            elif (run_dir / "summary.json").exists():
                 rec["summary"] = json.loads((run_dir / "summary.json").read_text(encoding="utf-8"))
             else:
                 rec["error"] = "not run"

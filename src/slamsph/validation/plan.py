@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from ..cases import DamBreak, SectionEntry, WedgeEntry
 from ..config import SchemeConfig
 from ..theory.similarity import DEFAULT_RESOLUTION
-from .options import CANDIDATE_LABEL, CANDIDATE_SCHEME, SEED_SCHEME
+from .options import CANDIDATE_LABEL, CANDIDATE_SCHEME, FLUID_READOUT, SEED_SCHEME
 from .times import WEDGE_AVG_HALF, WEDGE_AVG_SPACING, WEDGE_FRACTIONS  # noqa: F401 (the plan's names)
 from .times import dx_tag as _dx_tag
 from .times import r4 as _r4
@@ -106,7 +106,7 @@ def wedge_case(deadrise: float, dx: float, scheme: SchemeConfig | None = None, *
     times = sorted({t for g in groups for t in g["times"]})
     t_end = _r4(times[-1] + 5e-4)
     fields = dict(deadrise=deadrise, dx=dx, t_end=t_end, symmetric=True,
-                  distribution_times=tuple(times))
+                  distribution_times=tuple(times), pressure_readout=FLUID_READOUT)
     fields.update(kw)
     fields["scheme"] = scheme if scheme is not None else SEED_SCHEME
     return WedgeEntry(**fields)
@@ -123,7 +123,7 @@ def cylinder_case(dx: float) -> SectionEntry:
     """Circular cylinder, D = 0.2 m, entering at a constant 2 m/s (half domain), until the keel is
     0.45 D deep: Cs(s/D) against Campbell & Weynberg (1980) (``slamsph.theory.cylinder``)."""
     c = SectionEntry(shape="cylinder", radius=0.1, dx=dx, symmetric=True, velocity=2.0, gap=0.01,
-                     scheme=SEED_SCHEME)
+                     scheme=SEED_SCHEME, pressure_readout=FLUID_READOUT)
     return dataclasses.replace(c, t_end=_r4(c.impact_time() + 0.45 * 0.2 / 2.0))
 
 
@@ -239,13 +239,14 @@ def add_pressure_study(plan: Plan, m: dict) -> None:
     and Buchner dam breaks with the previous and the new default."""
     from ..cases import StillWater
     from .ladder import add_ladder
-    from .options import DEFAULT_SCHEME, PREVIOUS_DEFAULT
+    from .options import DEFAULT_READOUT, DEFAULT_SCHEME, PREVIOUS_DEFAULT
 
     quick = plan.mode == "quick"
     add_ladder(plan, dx=m["ladder_dx"], dx_tag=_dx_tag(m["ladder_dx"]), wedge_case=wedge_case, quick=quick)
     for beta in m["default_res_angles"]:
         plan.default_res[beta] = [
-            (dx, plan.add(f"default_wedge{beta:g}_dx{_dx_tag(dx)}", wedge_case(beta, dx, scheme=DEFAULT_SCHEME),
+            (dx, plan.add(f"default_wedge{beta:g}_dx{_dx_tag(dx)}",
+                          wedge_case(beta, dx, scheme=DEFAULT_SCHEME, pressure_readout=DEFAULT_READOUT),
                           f"wedge {beta:g} deg, dx = {dx * 1000:g} mm, default scheme"))
             for dx in m["default_res_dx"]]
     for dx in m["cyl_dx"]:
