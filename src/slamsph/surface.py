@@ -48,9 +48,11 @@ Wetted length (spray root)
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from .probes import fluid_touches, interpolate_fluid
 from .state import FLUID
@@ -129,25 +131,47 @@ WET_SPAN = (1.0, 3.0)
 def wetted(sim, points_at, s: np.ndarray, *, s_max: float) -> np.ndarray:
     """Whether each arc length s of a surface is wet (module docstring); ``points_at(s)`` gives
     the surface points and unit outward normals (px, py, nx, ny) at arc lengths s. The contact
-    is tested on the points dx/2 apart that lie in some point's window only."""
+    is tested once per step of ``sim`` on the whole surface's points dx/2 apart (the probes, the
+    force's face pressure and the wetted length share it: ``step_memo``)."""
     dx = sim.dx
     s = np.asarray(s, float)
     step = 0.5 * dx
+    grid = np.minimum(np.arange(int(math.floor(s_max / step)) + 2) * step, s_max)
+    px, py, nx, ny = points_at(grid)
+    nx = np.broadcast_to(nx, grid.shape)
+    ny = np.broadcast_to(ny, grid.shape)
+    touch = step_memo(sim, "contact", (px, py, nx, ny), lambda: fluid_touches(
+        sim, px, py, nx, ny, reach=WET_REACH * dx, half_width=0.5 * dx))
     lo_k = np.clip(np.floor((s - WET_SPAN[0] * dx) / step), 0, None).astype(np.int64)
     hi_k = np.floor(np.minimum(s + WET_SPAN[1] * dx, s_max) / step).astype(np.int64)
-    size = int(hi_k.max(initial=0)) + 2
-    cover = np.zeros(size + 1, np.int64)  # +1 at each window's start, -1 past its end
-    np.add.at(cover, np.minimum(lo_k, size), 1)
-    np.add.at(cover, np.maximum(hi_k + 1, lo_k), -1)
-    need = np.cumsum(cover[:size]) > 0
-    ks = np.flatnonzero(need)
-    touch = np.zeros(need.size, bool)
-    if ks.size:
-        touch[ks] = fluid_touches(sim, *points_at(np.minimum(ks * step, s_max)), reach=WET_REACH * dx,
-                                  half_width=0.5 * dx)
     # wet where a touching grid point lies in [s - WET_SPAN[0] dx, s + WET_SPAN[1] dx]
     count = np.concatenate([[0], np.cumsum(touch)])
     return count[np.minimum(hi_k + 1, touch.size)] - count[np.minimum(lo_k, touch.size)] > 0
+
+
+#: per simulation: the (step, time) of its state and the measurements' shared results of that
+#: state (``step_memo``)
+_STEP_MEMO = weakref.WeakKeyDictionary()
+
+
+def step_memo(sim, name: str, inputs: tuple, compute):
+    """``compute()``, or its result for the same ``inputs`` (arrays, compared by value) earlier
+    in the same step of ``sim``: the measurements of one sample (probes, force, wetted length,
+    snapshots) ask for the same contact test and loads (issue 23). The state is taken to change
+    only by a step (``Simulation.step``: step_count and t)."""
+    key = (sim.step_count, sim.t)
+    entry = _STEP_MEMO.get(sim)
+    if entry is None or entry[0] != key:
+        entry = (key, {})
+        _STEP_MEMO[sim] = entry
+    seen = entry[1].setdefault(name, [])
+    for arrays, value in seen:
+        if len(arrays) == len(inputs) and all(a.shape == np.shape(b) and np.array_equal(a, b)
+                                              for a, b in zip(arrays, inputs)):
+            return value
+    value = compute()
+    seen.append((tuple(np.array(a, dtype=float) for a in inputs), value))
+    return value
 
 
 def sensor_pressure(sim, points_at, s: np.ndarray, *, offset: float, footprint: float,
@@ -220,7 +244,11 @@ class BodyLoads:
 
 def body_loads(sim) -> BodyLoads:
     """The reactions -m_i fb_i of the real fluid particles with a body share fb_i (module
-    docstring)."""
+    docstring); computed once per step of ``sim`` (``step_memo``)."""
+    return step_memo(sim, "loads", (), lambda: _body_loads(sim))
+
+
+def _body_loads(sim) -> BodyLoads:
     n = sim.n_real
     p, w = sim.particles, sim.work
     fbx, fby = w.fbx[:n], w.fby[:n]
@@ -236,11 +264,39 @@ def _cubic_1d(q: np.ndarray) -> np.ndarray:
                                   np.where(a < 2.0, 0.25 * (2.0 - a) ** 3, 0.0))
 
 
+@njit(inline="always", cache=True)
+def _cubic_1d_at(q):
+    """``_cubic_1d`` of one value."""
+    a = abs(q)
+    if a < 1.0:
+        return (2.0 / 3.0) * (1.0 - 1.5 * a * a + 0.75 * a * a * a)
+    if a < 2.0:
+        b = 2.0 - a
+        return (2.0 / 3.0) * 0.25 * b * b * b
+    return 0.0
+
+
+@njit(cache=True)
+def _smoothed_loads(ss, si, qi, h, s_max):
+    """sum_i q_i W1(s - s_i) at each s of ``ss``, each load mirrored about 0 and s_max (module
+    docstring); W1 the 1D cubic spline of smoothing length h. One thread: tens of points and
+    loads, called every step (issue 23: no thread pool to wake)."""
+    out = np.zeros(ss.size)
+    ih = 1.0 / h
+    for k in range(ss.size):
+        s = ss[k]
+        acc = 0.0
+        for i in range(si.size):
+            w = _cubic_1d_at((s - si[i]) * ih) + _cubic_1d_at((s + si[i]) * ih) \
+                + _cubic_1d_at((s - (2.0 * s_max - si[i])) * ih)
+            acc += w * qi[i]
+        out[k] = acc * ih
+    return out
+
+
 def _assign_loads(sim, sides, loads: BodyLoads, reach: float):
     """For each side, the (arc lengths, normal loads) of the loads whose nearest surface point,
     over all sides, is on it within ``reach`` (m); sides are (points_at, s_max)."""
-    from scipy.spatial import cKDTree
-
     step = sim.dx / 8.0
     pts, side_of, s_of, nx_of, ny_of = [], [], [], [], []
     for k, (points_at, s_max) in enumerate(sides):
@@ -254,14 +310,21 @@ def _assign_loads(sim, sides, loads: BodyLoads, reach: float):
     pts = np.vstack(pts)
     side_of, s_of = np.concatenate(side_of), np.concatenate(s_of)
     nx_of, ny_of = np.concatenate(nx_of), np.concatenate(ny_of)
-    out = [(np.empty(0), np.empty(0)) for _ in sides]
+    return step_memo(sim, "assigned", (pts, side_of, nx_of, ny_of, np.array([reach])),
+                     lambda: _nearest_side(loads, len(sides), pts, side_of, s_of, nx_of, ny_of, reach))
+
+
+def _nearest_side(loads: BodyLoads, n_sides, pts, side_of, s_of, nx_of, ny_of, reach):
+    from scipy.spatial import cKDTree
+
+    out = [(np.empty(0), np.empty(0)) for _ in range(n_sides)]
     if loads.x.size == 0:
         return out
     dist, near = cKDTree(pts).query(np.column_stack([loads.x, loads.y]), distance_upper_bound=reach)
     ok = np.isfinite(dist)
     near = near[ok]
     q = -(loads.fx[ok] * nx_of[near] + loads.fy[ok] * ny_of[near])
-    for k in range(len(sides)):
+    for k in range(n_sides):
         on = side_of[near] == k
         out[k] = (s_of[near][on], q[on])
     return out
@@ -282,13 +345,11 @@ def reaction_pressure(sim, sides, s_list, *, footprint: float) -> list[np.ndarra
     for (points_at, s_max), (si, qi), s in zip(sides, assigned, s_list):
         s = np.atleast_1d(np.asarray(s, float))
         ss = np.clip(s[:, None] + u[None, :], 0.0, s_max).ravel()
-        d = ss[:, None] - si[None, :]
-        # the loads mirrored about both ends of the side: the part of a load's kernel beyond an
-        # end folds back onto the side, so that the integral keeps every load (and a uniform
-        # load still reads uniform up to the ends)
-        w = _cubic_1d(d / h) + _cubic_1d((ss[:, None] + si[None, :]) / h) \
-            + _cubic_1d((ss[:, None] - (2.0 * s_max - si[None, :])) / h)
-        p = (w * qi[None, :]).sum(axis=1) / h
+        # each load mirrored about both ends of the side: the part of its kernel beyond an end
+        # folds back onto the side, so that the integral keeps every load (and a uniform load
+        # still reads uniform up to the ends)
+        p = _smoothed_loads(ss, np.ascontiguousarray(si, dtype=np.float64),
+                            np.ascontiguousarray(qi, dtype=np.float64), h, float(s_max))
         p = np.where(wetted(sim, points_at, ss, s_max=s_max), p, np.nan).reshape(s.size, n_sub)
         wet = np.isfinite(p)
         out.append(np.where(wet.any(axis=1), np.where(wet, p, 0.0).mean(axis=1), np.nan))

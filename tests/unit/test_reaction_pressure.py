@@ -18,6 +18,13 @@ DX = 0.01
 H = 1.3 * DX
 
 
+class _Sim(SimpleNamespace):
+    """SimpleNamespace that a weak reference can point to (``surface.body_loads`` caches by one)."""
+
+    __slots__ = ("__weakref__",)
+    __hash__ = object.__hash__
+
+
 def _sim(x, y, fx, fy):
     """A stand-in for a Simulation holding fluid particles of unit mass whose body shares are
     -(fx, fy) (so that their loads on the body are (fx, fy)), and one body particle."""
@@ -27,7 +34,7 @@ def _sim(x, y, fx, fy):
     pad = lambda a, v=0.0: np.append(np.asarray(a, float), v)
     particles = SimpleNamespace(x=pad(x), y=pad(y, -1.0), m=np.ones(n), kind=kind)
     work = SimpleNamespace(fbx=-pad(fx), fby=-pad(fy))
-    return SimpleNamespace(n_real=n, particles=particles, work=work, dx=DX, h=H,
+    return _Sim(n_real=n, particles=particles, work=work, dx=DX, h=H, step_count=0, t=0.0,
                            scheme=SimpleNamespace(kernel=SimpleNamespace(support=2.0)))
 
 
