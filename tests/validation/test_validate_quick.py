@@ -12,7 +12,9 @@ sign or unit), not accuracy, which the coarse runs (dx = 7 mm, 5,700 particles; 
 200,000) do not have. Each is about 2-4x what the quick runs gave when it was written. The
 wedge profile metrics are single-snapshot figures (issue 19): "mean" is the signed mean over the
 25 snapshots, "worst" the worst one. The seed's scheme (the "wedge30/45" runs) is far noisier at
-7 mm than the default scheme (the ladder's "default" rung), so each has its own bounds:
+7 mm than the default scheme (the ladder's "default" rung), so each has its own bounds. The
+default's figures are of the reaction read-out (issue 19; with the fluid read-out they were
+18 / 17%, -15 / +2%, -29 / -25% and +10 / +15%):
 
 =============================================  =============  ===============
 metric                                         quick gave     bound
@@ -21,9 +23,9 @@ wedge30/45 cs_rel_error (seed scheme)          +12.2 / +5.5%  |x| < 40%
 wedge30/45 rms_cp_error_over_cpmax_mean        46 / 44%       < 100%
 wedge30/45 cp_max_rel_error_mean               +67 / +48%     -50% .. +150%
 wedge30/45 wetted_rel_error                    -34 / -15%     |x| < 50%
-default 30/45 rms_cp_error_over_cpmax_mean     18 / 17%       < 40%
-default 30/45 cp_max_rel_error_mean            -15 / +2%      |x| < 40%
-default 30/45 cp_max_rel_error (worst)         -29 / -25%     |x| < 70%
+default 30/45 rms_cp_error_over_cpmax_mean     20 / 19%       < 40%
+default 30/45 cp_max_rel_error_mean            -11 / +20%     |x| < 40%
+default 30/45 cp_max_rel_error (worst)         -32 / +55%     |x| < 70%
 default 30/45 cs_after_4ms_rel_error           +10 / +15%     |x| < 40%
 martin-moyce front vs K&O MPS, max             3.9%           < 10%
 martin-moyce front vs M&M, mean                +13.5%         0 .. +30% (ahead, as every inviscid run)

@@ -123,7 +123,11 @@ def ladder_section(d, plan, flat, records, figures, target_rows) -> None:
         "the theory's cp_max. cp_max is compared with the published value where there is one (30 deg: "
         "6.927, Zhao & Faltinsen 1993), with slamsph.theory.similarity otherwise (45 deg). Particle-steps "
         "per second are the runs' own step-loop rates, as run (several validation runs share the machine: "
-        "the cost comparison of the schemes is benchmarks/pressure_ladder_bench.py, side by side).")
+        "the cost comparison of the schemes is benchmarks/pressure_ladder_bench.py, side by side). "
+        "The face pressure is read as each rung's label says: the default from the wall model's reaction "
+        "per face length (the package default), every other rung from the fluid's pressure 1 dx outside "
+        "the face, as they were measured (slamsph.surface); the rung 'default scheme, fluid read-out' "
+        "separates the read-out from the scheme.")
     if target_rows:
         d.h(3, f"Targets of issue 19 for the default scheme ({DEFAULT_LABEL})")
         d.table(["metric", "value", "target", "status", "what"], target_rows)
