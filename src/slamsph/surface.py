@@ -251,10 +251,31 @@ def body_loads(sim) -> BodyLoads:
 def _body_loads(sim) -> BodyLoads:
     n = sim.n_real
     p, w = sim.particles, sim.work
-    fbx, fby = w.fbx[:n], w.fby[:n]
-    idx = np.flatnonzero((p.kind[:n] == FLUID) & ((fbx != 0.0) | (fby != 0.0)))
-    m = p.m[idx]
-    return BodyLoads(p.x[idx].copy(), p.y[idx].copy(), -m * fbx[idx], -m * fby[idx])
+    x, y, fx, fy = _gather_loads(p.x[:n], p.y[:n], p.m[:n], p.kind[:n], w.fbx[:n], w.fby[:n])
+    return BodyLoads(x, y, fx, fy)
+
+
+@njit(cache=True)
+def _gather_loads(x, y, m, kind, fbx, fby):
+    """(x, y, -m fbx, -m fby) of the FLUID particles with a body share, in one pass (one
+    thread: called every step, issue 23)."""
+    count = 0
+    for i in range(x.size):
+        if kind[i] == FLUID and (fbx[i] != 0.0 or fby[i] != 0.0):
+            count += 1
+    ox = np.empty(count)
+    oy = np.empty(count)
+    ofx = np.empty(count)
+    ofy = np.empty(count)
+    k = 0
+    for i in range(x.size):
+        if kind[i] == FLUID and (fbx[i] != 0.0 or fby[i] != 0.0):
+            ox[k] = x[i]
+            oy[k] = y[i]
+            ofx[k] = -m[i] * fbx[i]
+            ofy[k] = -m[i] * fby[i]
+            k += 1
+    return ox, oy, ofx, ofy
 
 
 def _cubic_1d(q: np.ndarray) -> np.ndarray:
@@ -315,18 +336,27 @@ def _assign_loads(sim, sides, loads: BodyLoads, reach: float):
 
 
 def _nearest_side(loads: BodyLoads, n_sides, pts, side_of, s_of, nx_of, ny_of, reach):
-    from scipy.spatial import cKDTree
-
-    out = [(np.empty(0), np.empty(0)) for _ in range(n_sides)]
-    if loads.x.size == 0:
-        return out
-    dist, near = cKDTree(pts).query(np.column_stack([loads.x, loads.y]), distance_upper_bound=reach)
-    ok = np.isfinite(dist)
+    near = _nearest_point(loads.x, loads.y, np.ascontiguousarray(pts[:, 0]), np.ascontiguousarray(pts[:, 1]),
+                          reach * reach)
+    ok = near >= 0
     near = near[ok]
     q = -(loads.fx[ok] * nx_of[near] + loads.fy[ok] * ny_of[near])
-    for k in range(n_sides):
-        on = side_of[near] == k
-        out[k] = (s_of[near][on], q[on])
+    return [(s_of[near][side_of[near] == k], q[side_of[near] == k]) for k in range(n_sides)]
+
+
+@njit(cache=True)
+def _nearest_point(x, y, px, py, reach2):
+    """For each (x, y), the index of the nearest of the points (px, py) within sqrt(reach2),
+    -1 if none (the first of equally near ones). By brute force in one thread: a few hundred
+    loads and surface points, every step (issue 23; a KD tree's set-up cost more)."""
+    out = np.full(x.size, -1, np.int64)
+    for i in range(x.size):
+        best = reach2
+        for k in range(px.size):
+            d2 = (x[i] - px[k]) ** 2 + (y[i] - py[k]) ** 2
+            if d2 <= best and (out[i] < 0 or d2 < best):
+                best = d2
+                out[i] = k
     return out
 
 
