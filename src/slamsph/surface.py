@@ -193,16 +193,6 @@ def sensor_pressure(sim, points_at, s: np.ndarray, *, offset: float, footprint: 
     return np.where(wet.any(axis=1), mean, np.nan)
 
 
-def face_pressure(sim, face: Face, s: np.ndarray, *, offset: float, footprint: float = 0.0) -> np.ndarray:
-    """Pressure (Pa) of the fluid next to the face at arc lengths s, over a sensor
-    ``footprint`` (m; 0: the point); NaN where dry (module docstring)."""
-    def points_at(ss):
-        px, py = face.points(ss, 0.0)
-        return px, py, face.nx, face.ny
-
-    return sensor_pressure(sim, points_at, s, offset=offset, footprint=footprint, s_max=face.length)
-
-
 def integrate_face_force(s: np.ndarray, p: np.ndarray, face: Face) -> tuple[float, float]:
     """Force per unit width of a pressure distribution on a face: -int p n ds (dry = 0)."""
     pp = np.where(np.isfinite(p), p, 0.0)
