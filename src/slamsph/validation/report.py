@@ -16,7 +16,9 @@ from ..io.files import atomic_write_json, atomic_write_text
 from ..version import code_version
 from . import metrics as M
 from .plan import MODES, WEDGE_AVG_HALF, WEDGE_AVG_SPACING, WEDGE_FRACTIONS, _dx_tag
+from .dam_break_report import dam_break_section
 from .document import Doc, _cell, _pct  # noqa: F401
+from .sources import SOURCES
 from .records import _case, _ok, _run_code_text, _run_metrics, _run_wall, _run_wall_text  # noqa: F401  (findings and figures import them from here)
 from .findings import _findings, _tau_of  # noqa: F401
 from .figures import (_fig_cylinder, _fig_front, _fig_marin, _fig_resolution, _fig_sensitivity, _fig_wedge_force,  # noqa: F401
@@ -43,21 +45,8 @@ SENS_METRICS = ["cp_max_rel_error_abs_mean", "rms_cp_error_over_cpmax_mean", "cs
                 "probe_s0.02.peak_cp_raw", "probe_s0.02.peak_cp_smoothed", "probe_s0.02.peak_rel_error",
                 "probe_s0.02.noise_over_cpmax", "probe_s0.09.noise_over_cpmax"]
 
-SOURCES = {
-    "similarity": "similarity solution of constant-speed wedge entry without gravity (Dobrovol'skaya 1969, "
-                  "J. Fluid Mech. 36:805; Zhao & Faltinsen 1993, J. Fluid Mech. 246:593), computed by "
-                  "slamsph.theory.similarity",
-    "wagner": "Wagner (1932), spray root z = (pi/2) V tau",
-    "kleefsman": "Kleefsman et al. (2005), J. Comput. Phys. 206:363, MARIN experiment water heights "
-                 "(slamsph/data/reference/dam_break/kleefsman2005_heights_100hz.csv)",
-    "martin_moyce": "Martin & Moyce (1952), Phil. Trans. R. Soc. A 244:312, Fig. 3, n^2 = 2 (digitized; "
-                    "slamsph/data/reference/dam_break)",
-    "koshizuka_oka": "Koshizuka & Oka (1996), Nucl. Sci. Eng. 123:421, experiment and MPS front (digitized)",
-}
 
 
-# -- a small document model rendered to markdown and HTML ------------------------------------------
-# -- version -------------------------------------------------------------------------------------
 
 
 # -- metric collection -----------------------------------------------------------------------------
@@ -425,45 +414,7 @@ def build_doc(plan, records, flat, theories, figures, target_rows, meta, *, pres
     candidate_section(d, plan, flat, SENS_METRICS,
                       _sens_format)
 
-    d.h(2, "Dam break (seed study section 2.6)")
-    d.p("MARIN tank without the box: each gauge is compared with " + SOURCES["kleefsman"] + " only until "
-        "DamBreak.comparable_until() (after that the box of the experiment can influence it); the gauge at "
-        "x = 0.496 m lies beyond the box and is never comparable. Errors in h/H, H = 0.55 m. The tank is open: "
-        "'out' counts the particles of the jets thrown over its walls, retired as they left (slamsph.state.OUT).")
-    rows = []
-    for dx, key in plan.marin:
-        p = f"dam_break_marin_dx{_dx_tag(dx)}"
-        case = _case(plan, key)
-        for x in case.gauges_x:
-            q = f"{p}.gauge_x{x:g}"
-            if flat.get(f"{q}.rms_error_over_H") is None:
-                continue
-            partial = flat.get(f"{p}.partial_until_s")
-            label = f"{dx * 1000:g} mm" + (f" (not finished: to t = {partial:.3f} s)" if partial is not None else "")
-            rows.append([label, (records[key].get("summary") or {}).get("particles"),
-                         flat.get(f"{p}.out_particles"), f"{x:g}",
-                         flat.get(f"{q}.comparable_until_s"), flat.get(f"{q}.compared_until_s"),
-                         flat.get(f"{q}.rms_error_over_H"), flat.get(f"{q}.max_error_over_H"),
-                         flat.get(f"{q}.mean_error_over_H")])
-    d.table(["dx", "particles", "out", "gauge x (m)", "comparable until t (s)", "compared until t (s)", "RMS error / H",
-             "max error / H", "mean error / H"], rows)
-    if "marin" in figures:
-        d.img(figures["marin"], "MARIN gauges")
-    d.p("Surge front (martin-moyce preset, a = 0.146 m, column 2a high in a 4a-long tank) against "
-        + SOURCES["martin_moyce"] + " and " + SOURCES["koshizuka_oka"] + ", until the front reaches the wall. "
-        f"Reference context: Koshizuka & Oka's own MPS front runs up to "
-        f"{100 * flat['dam_break_martin_moyce.reference_mps_vs_experiment_gap']:.1f}% ahead of these experiments.")
-    rows = []
-    for dx, key in plan.martin_moyce:
-        p = f"dam_break_martin_moyce_dx{_dx_tag(dx)}"
-        for ref_key in M.FRONT_REFS:
-            q = f"{p}.front_{ref_key}"
-            rows.append([f"a/{plan_mm_ratio(dx):.0f}", ref_key, flat.get(f"{q}.n_points"), _pct(flat.get(f"{q}.rms_rel_error")),
-                         _pct(flat.get(f"{q}.max_rel_error")), _pct(flat.get(f"{q}.mean_rel_error")),
-                         flat.get(f"{p}.front_T_wall")])
-    d.table(["dx", "reference", "points", "RMS rel. error", "max rel. error", "mean rel. error", "T at the wall"], rows)
-    if "front" in figures:
-        d.img(figures["front"], "surge front")
+    dam_break_section(d, plan, records, flat, figures)
 
     d.h(2, "Cylinder entry (issue 9)")
     d.p("Circular cylinder, D = 0.2 m, entering calm water at a constant 2 m/s (half domain with a mirror plane). "
