@@ -268,16 +268,9 @@ def _gather_loads(x, y, m, kind, fbx, fby):
     return ox, oy, ofx, ofy
 
 
-def _cubic_1d(q: np.ndarray) -> np.ndarray:
-    """The 1D cubic spline times h (unit integral over q in (-2, 2))."""
-    a = np.abs(q)
-    return (2.0 / 3.0) * np.where(a < 1.0, 1.0 - 1.5 * a * a + 0.75 * a ** 3,
-                                  np.where(a < 2.0, 0.25 * (2.0 - a) ** 3, 0.0))
-
-
 @njit(inline="always", cache=True)
 def _cubic_1d_at(q):
-    """``_cubic_1d`` of one value."""
+    """The 1D cubic spline times h at q = r/h (unit integral over q in (-2, 2))."""
     a = abs(q)
     if a < 1.0:
         return (2.0 / 3.0) * (1.0 - 1.5 * a * a + 0.75 * a * a * a)
@@ -331,7 +324,8 @@ def _nearest_side(loads: BodyLoads, n_sides, pts, side_of, s_of, nx_of, ny_of, r
     ok = near >= 0
     near = near[ok]
     q = -(loads.fx[ok] * nx_of[near] + loads.fy[ok] * ny_of[near])
-    return [(s_of[near][side_of[near] == k], q[side_of[near] == k]) for k in range(n_sides)]
+    side, s = side_of[near], s_of[near]
+    return [(s[side == k], q[side == k]) for k in range(n_sides)]
 
 
 @njit(cache=True)

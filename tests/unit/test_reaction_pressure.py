@@ -12,7 +12,9 @@ import pytest
 
 from slamsph import surface
 from slamsph.state import BODY, FLUID
-from slamsph.surface import Face, _cubic_1d, face_side, reaction_pressure
+from slamsph.surface import Face, _cubic_1d_at, face_side, reaction_pressure
+
+_cubic_1d = np.vectorize(_cubic_1d_at)
 
 DX = 0.01
 H = 1.3 * DX
