@@ -27,7 +27,7 @@ from typing import Callable
 import numpy as np
 from numba import njit, prange
 
-from .backends.cpu_cells import make_interpolation_loop
+from .backends.cpu_cells import make_height_scan, make_interpolation_loop
 from .state import FLUID
 
 
@@ -104,13 +104,17 @@ class HeightGauges:
         return list(self.names)
 
     def sample(self, sim) -> list[float]:
+        """``water_height`` of the fill fraction at heights dx/4 apart, each column scanned up
+        to its surface only (``backends.cpu_cells.make_height_scan``)."""
         step = sim.dx / 4.0
         ys = np.arange(self.floor + 0.5 * step, self.top, step)
-        out = []
-        for xg in self.x_positions:
-            fill, _ = interpolate_fluid(sim, np.full(ys.size, xg), ys, sim.particles.p)
-            out.append(water_height(ys, fill, self.floor, self.threshold))
-        return out
+        kern = sim.scheme.kernel
+        scan = make_height_scan(kern.w, kern.support)
+        p, g, c = sim.particles, sim.grid, sim.cells
+        return [float(scan(float(xg), ys, float(self.floor), float(self.threshold), p.x, p.y, p.m,
+                           p.rho, p.kind, c.cell_start, c.order, g.xmin, g.ymin, 1.0 / g.cell_size,
+                           g.ncx, g.ncy, sim.h))
+                for xg in self.x_positions]
 
 
 def water_height(ys: np.ndarray, fill: np.ndarray, floor: float, threshold: float) -> float:

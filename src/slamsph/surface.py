@@ -110,13 +110,22 @@ def face_thickness(sim, face: Face, s: np.ndarray, *, offset: float, max_depth: 
 
 
 def spray_root(sim, face: Face, *, offset: float, root_thickness: float) -> float:
-    """Arc length from the apex (m) of the spray root (module docstring); 0 while dry."""
-    s = np.arange(0.25 * sim.dx, face.length, 0.5 * sim.dx)
-    thick = face_thickness(sim, face, s, offset=offset, max_depth=root_thickness + sim.dx)
-    thin = np.nonzero(thick < root_thickness)[0]
-    if thin.size == 0:
+    """Arc length from the apex (m) of the spray root (module docstring); 0 while dry: the
+    first of the face positions s dx/2 apart whose ``face_thickness`` is below
+    ``root_thickness``, found by one compiled scan that stops there (issue 23)."""
+    from .backends.cpu_cells import make_thin_scan
+
+    step = 0.5 * sim.dx
+    s = np.arange(0.25 * sim.dx, face.length, step)
+    n_depths = np.arange(0.0, root_thickness + sim.dx, step).size
+    kern = sim.scheme.kernel
+    p, g, c = sim.particles, sim.grid, sim.cells
+    k = make_thin_scan(kern.w, kern.support)(
+        face.x0 + s * face.tx, face.y0 + s * face.ty, face.nx, face.ny, offset, step, n_depths,
+        root_thickness, p.x, p.y, p.m, p.rho, p.kind, c.cell_start, c.order, g.xmin, g.ymin,
+        1.0 / g.cell_size, g.ncx, g.ncy, sim.h)
+    if k < 0:
         return float(face.length)
-    k = int(thin[0])
     return 0.0 if k == 0 else float(s[k - 1] + 0.5 * (s[k] - s[k - 1]))
 
 
@@ -132,21 +141,45 @@ def wetted(sim, points_at, s: np.ndarray, *, s_max: float) -> np.ndarray:
     """Whether each arc length s of a surface is wet (module docstring); ``points_at(s)`` gives
     the surface points and unit outward normals (px, py, nx, ny) at arc lengths s. The contact
     is tested once per step of ``sim`` on the whole surface's points dx/2 apart (the probes, the
-    force's face pressure and the wetted length share it: ``step_memo``)."""
-    dx = sim.dx
-    s = np.asarray(s, float)
+    force's face pressure and the wetted length share it: ``step_memo``; by the surface's
+    ``points_at.key`` where it has one, ``face_side``)."""
+    return _wet_at(np.ascontiguousarray(np.atleast_1d(s), dtype=np.float64), _contact_count(sim, points_at, s_max),
+                   sim.dx, float(s_max))
+
+
+@njit(cache=True)
+def _wet_at(s, count, dx, s_max):
+    """``wetted`` at arc lengths s from the cumulative contact ``count`` of the grid dx/2 apart:
+    wet where a touching grid point lies in [s - WET_SPAN[0] dx, s + WET_SPAN[1] dx]."""
     step = 0.5 * dx
-    grid = np.minimum(np.arange(int(math.floor(s_max / step)) + 2) * step, s_max)
-    px, py, nx, ny = points_at(grid)
-    nx = np.broadcast_to(nx, grid.shape)
-    ny = np.broadcast_to(ny, grid.shape)
-    touch = step_memo(sim, "contact", (px, py, nx, ny), lambda: fluid_touches(
-        sim, px, py, nx, ny, reach=WET_REACH * dx, half_width=0.5 * dx))
-    lo_k = np.clip(np.floor((s - WET_SPAN[0] * dx) / step), 0, None).astype(np.int64)
-    hi_k = np.floor(np.minimum(s + WET_SPAN[1] * dx, s_max) / step).astype(np.int64)
-    # wet where a touching grid point lies in [s - WET_SPAN[0] dx, s + WET_SPAN[1] dx]
-    count = np.concatenate([[0], np.cumsum(touch)])
-    return count[np.minimum(hi_k + 1, touch.size)] - count[np.minimum(lo_k, touch.size)] > 0
+    n = count.size - 1
+    out = np.empty(s.size, np.bool_)
+    for k in range(s.size):
+        lo = max(math.floor((s[k] - WET_SPAN[0] * dx) / step), 0)
+        hi = math.floor(min(s[k] + WET_SPAN[1] * dx, s_max) / step)
+        out[k] = count[min(hi + 1, n)] - count[min(lo, n)] > 0
+    return out
+
+
+def _contact_count(sim, points_at, s_max: float) -> np.ndarray:
+    """[0, cumulative number of touching points] along the surface's grid dx/2 apart (the
+    contact test of ``wetted``), once per step and surface."""
+    dx = sim.dx
+    step = 0.5 * dx
+
+    def grid():
+        return np.minimum(np.arange(int(math.floor(s_max / step)) + 2) * step, s_max)
+
+    def count(px, py, nx, ny):
+        touch = fluid_touches(sim, px, py, nx, ny, reach=WET_REACH * dx, half_width=0.5 * dx)
+        return np.concatenate([[0], np.cumsum(touch)])
+
+    key = getattr(points_at, "key", None)
+    if key is not None:
+        return step_memo(sim, "contact", (), lambda: count(*points_at(grid())), key=(key, s_max))
+    px, py, nx, ny = points_at(grid())
+    nx, ny = np.broadcast_to(nx, px.shape), np.broadcast_to(ny, px.shape)
+    return step_memo(sim, "contact", (px, py, nx, ny), lambda: count(px, py, nx, ny))
 
 
 #: per simulation: the (step, time) of its state and the measurements' shared results of that
@@ -154,17 +187,18 @@ def wetted(sim, points_at, s: np.ndarray, *, s_max: float) -> np.ndarray:
 _STEP_MEMO = weakref.WeakKeyDictionary()
 
 
-def step_memo(sim, name: str, inputs: tuple, compute):
-    """``compute()``, or its result for the same ``inputs`` (arrays, compared by value) earlier
-    in the same step of ``sim``: the measurements of one sample (probes, force, wetted length,
+def step_memo(sim, name: str, inputs: tuple, compute, *, key=None):
+    """``compute()``, or its result for the same ``inputs`` (arrays, compared by value) and
+    ``key`` (hashable, compared by ==; e.g. the Face a surface's points come from) earlier in
+    the same step of ``sim``: the measurements of one sample (probes, force, wetted length,
     snapshots) ask for the same contact test and loads (issue 23). The state is taken to change
     only by a step (``Simulation.step``: step_count and t)."""
-    key = (sim.step_count, sim.t)
+    stamp = (sim.step_count, sim.t)
     entry = _STEP_MEMO.get(sim)
-    if entry is None or entry[0] != key:
-        entry = (key, {})
+    if entry is None or entry[0] != stamp:
+        entry = (stamp, {})
         _STEP_MEMO[sim] = entry
-    seen = entry[1].setdefault(name, [])
+    seen = entry[1].setdefault((name, key), [])
     for arrays, value in seen:
         if len(arrays) == len(inputs) and all(a.shape == np.shape(b) and np.array_equal(a, b)
                                               for a, b in zip(arrays, inputs)):
@@ -300,22 +334,34 @@ def _smoothed_loads(ss, si, qi, h, s_max):
 
 def _assign_loads(sim, sides, loads: BodyLoads, reach: float):
     """For each side, the (arc lengths, normal loads) of the loads whose nearest surface point,
-    over all sides, is on it within ``reach`` (m); sides are (points_at, s_max)."""
+    over all sides, is on it within ``reach`` (m); sides are (points_at, s_max). Once per step
+    and set of sides (``step_memo``: by the sides' ``points_at.key`` where all have one)."""
     step = sim.dx / 8.0
-    pts, side_of, s_of, nx_of, ny_of = [], [], [], [], []
-    for k, (points_at, s_max) in enumerate(sides):
-        ss = np.append(np.arange(0.0, s_max, step), s_max)
-        px, py, nx, ny = points_at(ss)
-        pts.append(np.column_stack([px, py]))
-        side_of.append(np.full(ss.size, k))
-        s_of.append(ss)
-        nx_of.append(np.broadcast_to(nx, ss.shape))
-        ny_of.append(np.broadcast_to(ny, ss.shape))
-    pts = np.vstack(pts)
-    side_of, s_of = np.concatenate(side_of), np.concatenate(s_of)
-    nx_of, ny_of = np.concatenate(nx_of), np.concatenate(ny_of)
+
+    def surface_points():
+        pts, side_of, s_of, nx_of, ny_of = [], [], [], [], []
+        for k, (points_at, s_max) in enumerate(sides):
+            ss = np.append(np.arange(0.0, s_max, step), s_max)
+            px, py, nx, ny = points_at(ss)
+            pts.append(np.column_stack([px, py]))
+            side_of.append(np.full(ss.size, k))
+            s_of.append(ss)
+            nx_of.append(np.broadcast_to(nx, ss.shape))
+            ny_of.append(np.broadcast_to(ny, ss.shape))
+        return (np.vstack(pts), np.concatenate(side_of), np.concatenate(s_of),
+                np.concatenate(nx_of), np.concatenate(ny_of))
+
+    def assign(arrays):
+        return _nearest_side(loads, len(sides), *arrays, reach)
+
+    keys = tuple(getattr(points_at, "key", None) for points_at, _ in sides)
+    if all(k is not None for k in keys):
+        key = (keys, tuple(s_max for _, s_max in sides), reach)
+        return step_memo(sim, "assigned", (), lambda: assign(surface_points()), key=key)
+    arrays = surface_points()
+    pts, side_of, _, nx_of, ny_of = arrays
     return step_memo(sim, "assigned", (pts, side_of, nx_of, ny_of, np.array([reach])),
-                     lambda: _nearest_side(loads, len(sides), pts, side_of, s_of, nx_of, ny_of, reach))
+                     lambda: assign(arrays))
 
 
 def _nearest_side(loads: BodyLoads, n_sides, pts, side_of, s_of, nx_of, ny_of, reach):
@@ -362,11 +408,29 @@ def reaction_pressure(sim, sides, s_list, *, footprint: float) -> list[np.ndarra
         # each load mirrored about both ends of the side: the part of its kernel beyond an end
         # folds back onto the side, so that the integral keeps every load (and a uniform load
         # still reads uniform up to the ends)
-        p = _smoothed_loads(ss, np.ascontiguousarray(si, dtype=np.float64),
-                            np.ascontiguousarray(qi, dtype=np.float64), h, float(s_max))
-        p = np.where(wetted(sim, points_at, ss, s_max=s_max), p, np.nan).reshape(s.size, n_sub)
-        wet = np.isfinite(p)
-        out.append(np.where(wet.any(axis=1), np.where(wet, p, 0.0).mean(axis=1), np.nan))
+        out.append(_sensor_readings(
+            ss, n_sub, np.ascontiguousarray(si, dtype=np.float64),
+            np.ascontiguousarray(qi, dtype=np.float64), h, float(s_max),
+            wetted(sim, points_at, ss, s_max=s_max)))
+    return out
+
+
+@njit(cache=True)
+def _sensor_readings(ss, n_sub, si, qi, h, s_max, wet):
+    """Per sensor (n_sub consecutive arc lengths of ``ss``): the mean of the smoothed loads
+    (``_smoothed_loads``) at its points, a dry point (``wet`` False) counting 0, NaN where all
+    its points are dry. One compiled call per side and sample (issue 23: the numpy calls it
+    replaces cost more, right after a step, than the arithmetic)."""
+    p = _smoothed_loads(ss, si, qi, h, s_max)
+    out = np.empty(ss.size // n_sub)
+    for k in range(out.size):
+        acc = 0.0
+        wet_any = False
+        for j in range(k * n_sub, (k + 1) * n_sub):
+            if wet[j]:
+                wet_any = True
+                acc += p[j]
+        out[k] = acc / n_sub if wet_any else np.nan
     return out
 
 
@@ -384,10 +448,21 @@ def surface_pressure(sim, sides, s_list, *, readout: str, offset: float, footpri
             for (points_at, s_max), s in zip(sides, s_list)]
 
 
-def face_side(face: Face):
-    """(points_at, s_max) of a straight face, for ``surface_pressure``."""
-    def points_at(ss):
+class _FacePoints:
+    """``points_at(s)`` of a straight face; its ``key`` (the face itself) names its points in
+    ``step_memo``."""
+
+    __slots__ = ("key",)
+
+    def __init__(self, face: Face):
+        self.key = face
+
+    def __call__(self, ss):
+        face = self.key
         px, py = face.points(ss, 0.0)
         return px, py, face.nx, face.ny
 
-    return points_at, face.length
+
+def face_side(face: Face):
+    """(points_at, s_max) of a straight face, for ``surface_pressure`` and ``wetted``."""
+    return _FacePoints(face), face.length

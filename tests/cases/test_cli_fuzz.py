@@ -86,7 +86,7 @@ BAD = {
     },
     "theory": {"--deadrise": _floats(lambda x: not 7.5 <= x <= 80),
                "--resolution": _floats(lambda x: not 0.5 <= x <= 4), "--out": None, "--no-plot": None},
-    "validate": {"--threads": _ints(lambda x: not 1 <= x <= MAX_THREADS),
+    "validate": {"--threads": _ints(lambda x: not 1 <= x <= MAX_THREADS), "--workers": _ints(lambda x: x < 1),
                  "--only": TEXT.map(lambda s: "zz" + s),
                  "--report-only": st.just(""), "--out": None, "--quick": None, "--verbose": None},
     "sweep": {"--workers": _ints(lambda x: x < 1), "--numba-threads": _ints(lambda x: x < 1),

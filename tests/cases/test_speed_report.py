@@ -1,6 +1,7 @@
 """Speed as the user sees it (issue 21 item 11): the run prints the step loop's rate and the rate
 by wall clock; the measurements' cheaper paths (serial interpolation for few points, the spray
-root's thickness in one interpolation) give the same numbers bit for bit. The cost itself is a
+root's scan that stops at the first thin column, the gauges' scan that stops at the surface)
+give the same numbers bit for bit as their definitions. The cost itself is a
 benchmark (benchmarks/probe_cost.py), not a timed test."""
 
 import json
@@ -63,3 +64,39 @@ def test_face_thickness_is_the_scan_point_by_point():
         dry = np.nonzero(fill < 0.5)[0]
         want[k] = 4 * case.dx if dry.size == 0 else depths[dry[0]]
     assert np.array_equal(got, want) and (got > 0).any() and (got < 4 * case.dx).any()
+
+
+def test_spray_root_scan_is_the_first_thin_column_of_face_thickness():
+    from slamsph.surface import face_thickness, spray_root
+
+    case, sim = _wet_wedge()
+    for face in case.faces_now(sim):
+        s = np.arange(0.25 * case.dx, face.length, 0.5 * case.dx)
+        for thick in (case.root_thick, 2 * case.dx, 5 * case.dx):
+            got = spray_root(sim, face, offset=case.offset, root_thickness=thick)
+            # the definition: the first face position whose thickness is below the threshold
+            th = face_thickness(sim, face, s, offset=case.offset, max_depth=thick + case.dx)
+            thin = np.nonzero(th < thick)[0]
+            k = thin[0] if thin.size else -1
+            want = face.length if k < 0 else (0.0 if k == 0 else s[k - 1] + 0.5 * (s[k] - s[k - 1]))
+            assert got == want
+        assert 0 < spray_root(sim, face, offset=case.offset, root_thickness=case.root_thick) < face.length
+
+
+def test_gauge_scan_is_water_height_of_the_whole_column():
+    from slamsph.cases import DamBreak
+    from slamsph.probes import HeightGauges, water_height
+
+    case = DamBreak.from_preset("marin", dx=0.03).validate()
+    sim = case_simulation(case, steps=0)
+    while sim.t < 0.4:
+        sim.step()
+    sim.update_cells()
+    xs = [0.2, 0.6, 1.0, 1.5, 2.228, 2.7, 3.1]
+    got = HeightGauges([f"h{x}" for x in xs], xs, 0.0, case.tank_height).sample(sim)
+    step = sim.dx / 4.0
+    ys = np.arange(0.0 + 0.5 * step, case.tank_height, step)  # HeightGauges' heights
+    for xg, h in zip(xs, got):  # the definition: the fill fraction of the whole column
+        fill, _ = interpolate_fluid(sim, np.full(ys.size, xg), ys, sim.particles.p)
+        assert h == water_height(ys, fill, 0.0, 0.5)
+    assert sum(h > 0 for h in got) >= 3 and sum(h == 0 for h in got) >= 1

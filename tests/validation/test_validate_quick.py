@@ -49,7 +49,7 @@ def quick(tmp_path_factory):
     out = tmp_path_factory.mktemp("validate") / "quick"
     threads = numba.get_num_threads()
     try:
-        assert main(["validate", "--quick", "--threads", "1", "--out", str(out)]) == 0
+        assert main(["validate", "--quick", "--workers", "2", "--threads", "1", "--out", str(out)]) == 0
     finally:
         numba.set_num_threads(threads)
     return out, json.loads((out / "metrics.json").read_text())

@@ -302,16 +302,13 @@ SERIAL_POINTS = 4096
 
 
 @lru_cache(maxsize=None)
-def make_interpolation_loop(w_fn, support):
-    """Kernel interpolation of particle values at arbitrary points, from FLUID particles only.
+def _interpolation_point(w_fn, support):
+    """The sums at one point k of ``make_interpolation_loop``: (sum_j V_j W_kj, sum_j V_j f_j
+    W_kj) over the FLUID particles j."""
 
-    For each point k: ``vsum[k] = sum_j V_j W_kj`` (the fluid's kernel fill fraction, ~1 inside
-    the fluid, ~0.5 at a free surface, 0 when dry) and ``fsum[k] = sum_j V_j f_j W_kj``; the
-    Shepard-normalised value is fsum / vsum (Shepard 1968). V_j = m_j / rho_j. Fewer than
-    ``SERIAL_POINTS`` points run in one thread, more in numba's threads."""
-
-    def body(k, px, py, x, y, f, m, rho, kind, cell_start, order, grid_x0, grid_y0,
-             inv_cell, ncx, ncy, h, support2, vsum, fsum):
+    @njit(inline="always")
+    def point(k, px, py, x, y, f, m, rho, kind, cell_start, order, grid_x0, grid_y0,
+              inv_cell, ncx, ncy, h, support2):
         c = cell_index(px[k], py[k], grid_x0, grid_y0, inv_cell, ncx, ncy)
         a = 0.0
         b = 0.0
@@ -329,17 +326,27 @@ def make_interpolation_loop(w_fn, support):
                 wv = w_fn(math.sqrt(r2), h) * m[j] / rho[j]
                 a += wv
                 b += wv * f[j]
-        vsum[k] = a
-        fsum[k] = b
+        return a, b
 
-    point = njit(inline="always")(body)
+    return point
+
+
+@lru_cache(maxsize=None)
+def make_interpolation_loop(w_fn, support):
+    """Kernel interpolation of particle values at arbitrary points, from FLUID particles only.
+
+    For each point k: ``vsum[k] = sum_j V_j W_kj`` (the fluid's kernel fill fraction, ~1 inside
+    the fluid, ~0.5 at a free surface, 0 when dry) and ``fsum[k] = sum_j V_j f_j W_kj``; the
+    Shepard-normalised value is fsum / vsum (Shepard 1968). V_j = m_j / rho_j. Fewer than
+    ``SERIAL_POINTS`` points run in one thread, more in numba's threads."""
+    point = _interpolation_point(w_fn, support)
 
     def loop(px, py, x, y, f, m, rho, kind, cell_start, order, grid_x0, grid_y0,
              inv_cell, ncx, ncy, h, vsum, fsum):
         support2 = (support * h) ** 2
         for k in prange(px.shape[0]):  # range where compiled without parallel=True
-            point(k, px, py, x, y, f, m, rho, kind, cell_start, order, grid_x0, grid_y0,
-                  inv_cell, ncx, ncy, h, support2, vsum, fsum)
+            vsum[k], fsum[k] = point(k, px, py, x, y, f, m, rho, kind, cell_start, order,
+                                     grid_x0, grid_y0, inv_cell, ncx, ncy, h, support2)
 
     threaded = cached(njit(parallel=True)(loop))
     serial = cached(njit(loop))
@@ -348,6 +355,77 @@ def make_interpolation_loop(w_fn, support):
         return (serial if px.shape[0] < SERIAL_POINTS else threaded)(px, *args)
 
     return interpolate
+
+
+@lru_cache(maxsize=None)
+def make_thin_scan(w_fn, support):
+    """The first thin column of a face: for columns k = 0, 1, ... (face points (bx[k], by[k])
+    with the unit outward normal (nx, ny)), the fluid thickness along the normal is the first
+    depth d = i * step (i < n_depths) where the fill fraction sum_j V_j W (FLUID j, as
+    ``make_interpolation_loop``) at the point + (offset + d) n falls below 1/2, n_depths * step
+    where it never does; returns the first k whose thickness is below ``thin``, -1 if none. Each column
+    stops at its first dry depth or at the depth ``thin`` (below it all wet: not thin), and the
+    scan at the first thin column (``surface.spray_root``;
+    one thread: a few hundred points a step, issue 23)."""
+    point = _interpolation_point(w_fn, support)
+
+    @njit
+    def scan(bx, by, nx, ny, offset, step, n_depths, thin, x, y, m, rho, kind, cell_start,
+             order, grid_x0, grid_y0, inv_cell, ncx, ncy, h):
+        support2 = (support * h) ** 2
+        qx = np.empty(1)
+        qy = np.empty(1)
+        for k in range(bx.shape[0]):
+            thickness = n_depths * step
+            for i in range(n_depths):
+                depth = i * step
+                if depth >= thin:
+                    break  # wet up to here: the thickness is at least ``thin``, not thin
+                qx[0] = bx[k] + (offset + depth) * nx
+                qy[0] = by[k] + (offset + depth) * ny
+                fill, _ = point(0, qx, qy, x, y, m, m, rho, kind, cell_start, order, grid_x0,
+                                grid_y0, inv_cell, ncx, ncy, h, support2)
+                if fill < 0.5:
+                    thickness = depth
+                    break
+            if thickness < thin:
+                return k
+        return -1
+
+    return cached(scan)
+
+
+@lru_cache(maxsize=None)
+def make_height_scan(w_fn, support):
+    """Water height of a gauge at x = xg: going up the heights ``ys``, the fill fraction sum_j
+    V_j W (FLUID j, as ``make_interpolation_loop``) first reaches ``threshold`` at k0 and falls
+    below it again at k > k0; the height is y(k-1) + (f(k-1) - threshold) / (f(k-1) - f(k))
+    (y(k) - y(k-1)) above ``floor``, ys[-1] - floor if it never falls, 0 if it never reaches
+    (``probes.water_height`` of the whole column, which this equals). The scan stops at the
+    surface, not at the top of the tank (issue 23; one thread)."""
+    point = _interpolation_point(w_fn, support)
+
+    @njit
+    def scan(xg, ys, floor, threshold, x, y, m, rho, kind, cell_start, order, grid_x0, grid_y0,
+             inv_cell, ncx, ncy, h):
+        support2 = (support * h) ** 2
+        qx = np.full(1, xg)
+        qy = np.empty(1)
+        filled = False
+        f_prev = 0.0
+        for k in range(ys.shape[0]):
+            qy[0] = ys[k]
+            f, _ = point(0, qx, qy, x, y, m, m, rho, kind, cell_start, order, grid_x0, grid_y0,
+                         inv_cell, ncx, ncy, h, support2)
+            if not filled:
+                filled = f >= threshold
+            elif f < threshold:
+                yc = ys[k - 1] + (f_prev - threshold) / (f_prev - f) * (ys[k] - ys[k - 1])
+                return yc - floor
+            f_prev = f
+        return ys[ys.shape[0] - 1] - floor if filled else 0.0
+
+    return cached(scan)
 
 
 @lru_cache(maxsize=None)

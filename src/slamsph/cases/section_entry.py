@@ -233,8 +233,10 @@ class SectionEntry(EntryMotion, Case):
         return [SectionSnapshots(self)] if self.distribution_times else []
 
     def side_points(self, sim, side: float):
-        """``points_at(s)`` of one side (1: starboard, -1: port) where the section is now."""
-        return lambda ss: self.surface_points(sim, side * np.asarray(ss, float))
+        """``points_at(s)`` of one side (1: starboard, -1: port) where the section is now; its
+        ``key`` (the section, side and pose) names those points in ``surface.step_memo``."""
+        x, y, _, _ = self.kinematics(sim)
+        return _SidePoints(self, sim, side, key=(id(self), side, x, y, self.angle_now(sim)))
 
     def sides(self) -> list[tuple[str, float]]:
         return [("right", 1.0)] if self.symmetric else [("right", 1.0), ("left", -1.0)]
@@ -376,3 +378,15 @@ class SectionSnapshots:
 
     def finish(self, sim, run_dir):
         pass
+
+
+class _SidePoints:
+    """``points_at(s)`` of one side of a section (``SectionEntry.side_points``)."""
+
+    __slots__ = ("case", "sim", "side", "key")
+
+    def __init__(self, case, sim, side: float, *, key):
+        self.case, self.sim, self.side, self.key = case, sim, side, key
+
+    def __call__(self, ss):
+        return self.case.surface_points(self.sim, self.side * np.asarray(ss, float))

@@ -115,11 +115,8 @@ class WettedLength:
 
 def apex_wet(sim, face) -> bool:
     """Whether the water touches the face next to the apex (``APEX_WET_S``)."""
-    def points_at(ss):
-        px, py = face.points(ss, 0.0)
-        return px, py, face.nx, face.ny
-
-    return bool(wetted(sim, points_at, np.array([APEX_WET_S * sim.dx]), s_max=face.length)[0])
+    points_at, s_max = face_side(face)
+    return bool(wetted(sim, points_at, np.array([APEX_WET_S * sim.dx]), s_max=s_max)[0])
 
 
 class SnapshotWriter:

@@ -1,4 +1,5 @@
-"""``slamsph validate [--quick] [--out DIR] [--only PREFIX ...] [--report-only] [--threads N]``."""
+"""``slamsph validate [--quick] [--out DIR] [--only PREFIX ...] [--report-only] [--workers N]
+[--threads N]``."""
 
 from __future__ import annotations
 
@@ -23,7 +24,10 @@ def register(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--only", nargs="*", metavar="PREFIX",
                    help="run only the runs whose key starts with one of these (e.g. wedge30 marin)")
     p.add_argument("--report-only", action="store_true", help="run nothing; rewrite the report from DIR/runs")
-    p.add_argument("--threads", type=int, help="numba threads (default: all cores)")
+    p.add_argument("--workers", type=int, default=1,
+                   help="runs at a time, each in its own process (default 1)")
+    p.add_argument("--threads", type=int,
+                   help="numba threads per run (default: all cores, shared among the --workers)")
     p.add_argument("--verbose", action="store_true", help="progress output of every run")
     p.add_argument("--list", action="store_true", help="print the plan (keys and labels) and exit")
     p.set_defaults(func=cmd_validate)
@@ -37,6 +41,8 @@ def _check_args(args, plan, out: Path) -> None:
     from ..config import ConfigError
     from ..io.files import writable_folder
 
+    if args.workers < 1:
+        raise ConfigError(f"--workers {args.workers} must be >= 1")
     if args.threads is not None and not 1 <= args.threads <= numba.config.NUMBA_NUM_THREADS:
         raise ConfigError(f"--threads {args.threads} must be from 1 to {numba.config.NUMBA_NUM_THREADS}")
     if args.only is not None:
@@ -71,11 +77,14 @@ def cmd_validate(args) -> int:
 
     try:
         res = run_validation(out, quick=args.quick, quiet=not args.verbose, only=args.only,
-                             report_only=args.report_only, log=lambda s: print(s, flush=True))
+                             report_only=args.report_only, log=lambda s: print(s, flush=True),
+                             workers=args.workers, threads=args.threads)
     except RunInterrupted as exc:  # the run in progress has its checkpoint: the same command continues
         again = ["slamsph", "validate", "--out", str(out)] + (["--quick"] if args.quick else [])
         if args.only:
             again += ["--only", *args.only]
+        if args.workers > 1:
+            again += ["--workers", str(args.workers)]
         if args.threads:
             again += ["--threads", str(args.threads)]
         exc.resume_command = " ".join(shlex.quote(a) for a in again)

@@ -65,11 +65,14 @@ def run_one(spec, run_dir: Path, *, quiet: bool, log) -> dict:
 
 
 def run_validation(out, *, quick: bool = False, quiet: bool = True, only: list[str] | None = None,
-                   report_only: bool = False, log=print) -> dict:
+                   report_only: bool = False, log=print, workers: int = 1,
+                   threads: int | None = None) -> dict:
     """Run (or resume) the plan and write OUT/report.md, report.html, metrics.json and figures.
 
     ``only``: run just the runs whose key starts with one of these prefixes (the report is still
-    written from whatever run folders exist). ``report_only``: run nothing.
+    written from whatever run folders exist). ``report_only``: run nothing. ``workers`` > 1:
+    that many runs at a time, each in its own process with ``threads`` numba threads (default:
+    the cores shared among the workers; ``validation.parallel``).
     """
     from .report import write_report
 
@@ -78,6 +81,7 @@ def run_validation(out, *, quick: bool = False, quiet: bool = True, only: list[s
     (out / "runs").mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     records = {}
+    todo = {}
     for key, spec in plan.runs.items():
         run_dir = out / "runs" / key
         selected = only is None or any(key.startswith(p) for p in only)
@@ -92,6 +96,14 @@ def run_validation(out, *, quick: bool = False, quiet: bool = True, only: list[s
                 rec["error"] = "not run"
             records[key] = rec
             continue
-        records[key] = run_one(spec, run_dir, quiet=quiet, log=log)
+        todo[key] = (spec, run_dir)
+    if workers > 1 and len(todo) > 1:
+        from .parallel import run_in_workers
+
+        records.update(run_in_workers(todo, workers=workers, threads=threads, quiet=quiet, log=log))
+    else:
+        for key, (spec, run_dir) in todo.items():
+            records[key] = run_one(spec, run_dir, quiet=quiet, log=log)
+    records = {key: records[key] for key in plan.runs}  # the plan's order, whatever finished first
     pipeline_s = time.perf_counter() - t0
     return write_report(out, plan, records, pipeline_wall_s=pipeline_s, log=log)
