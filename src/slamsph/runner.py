@@ -255,7 +255,9 @@ def run_case(case, out: str | Path, *, force: bool = False, quiet: bool = False,
     checker = StepInterval(check_every)
     signum = None
     stops = StopRequests(should_stop)
-    tuner = ThreadTuner() if tune_threads else None
+    # the threads set when the run starts are the most the tuner tries: a sweep's or a validation
+    # worker's share of the cores (workers x threads <= cores, issue 23), or ``--threads``
+    tuner = ThreadTuner(max_threads=numba.get_num_threads()) if tune_threads else None
     with stops:
         try:
             while (sim.t < case.t_end - 1e-12 and (max_steps is None or sim.step_count < max_steps)

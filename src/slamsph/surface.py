@@ -208,6 +208,16 @@ def step_memo(sim, name: str, inputs: tuple, compute, *, key=None):
     return value
 
 
+def body_force_now(sim) -> tuple[float, float]:
+    """``sim.body_force()``, once per step for the measurements that read it (force, motion)."""
+    return step_memo(sim, "body_force", (), sim.body_force)
+
+
+def body_moment_now(sim, cx: float, cy: float) -> float:
+    """``sim.body_moment(cx, cy)``, once per step and point for the measurements."""
+    return step_memo(sim, "body_moment", (), lambda: sim.body_moment(cx, cy), key=(cx, cy))
+
+
 def sensor_pressure(sim, points_at, s: np.ndarray, *, offset: float, footprint: float,
                     s_max: float) -> np.ndarray:
     """Pressure (Pa) of sensors centred at arc lengths s along a surface, read ``offset`` outside

@@ -135,3 +135,24 @@ def test_busy_cpus_is_a_share_of_the_usable_cpus():
     b = busy_cpus(0.05)
     if b is not None:  # /proc/stat readable (Linux)
         assert -1e-9 <= b <= len(os.sched_getaffinity(0)) + 1e-9
+
+
+def test_a_run_keeps_to_the_threads_set_before_it(tmp_path):
+    """A caller that set fewer threads (a sweep's or validation worker's share of the cores,
+    issue 23) is not overridden by the tuner."""
+    import json
+
+    import numba
+
+    from slamsph.cases import StillWater
+    from slamsph.runner import run_case
+
+    before = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        run_case(StillWater(dx=0.05, t_end=0.02).validate(), tmp_path / "sw", quiet=True)
+        assert numba.get_num_threads() == 1
+    finally:
+        numba.set_num_threads(before)
+    summary = json.loads((tmp_path / "sw" / "summary.json").read_text())
+    assert summary["threads"] == 1 and summary["thread_tuning"]["candidates"] == [1]

@@ -25,6 +25,7 @@ import numpy as np
 from ..bodies import ConstantVelocity, FreeMotion, ImposedMotion, TabulatedVelocity, rotate
 from ..config import ConfigError, _check_positive, toml_value
 from ..geometry import Lattice
+from ..surface import body_force_now, body_moment_now
 
 MOTIONS = ("imposed", "free")
 
@@ -394,12 +395,12 @@ class BodyMotionRecord:
         if getattr(m, "free", False):
             a, fx, fz, mz = -m.ay, m.fx, m.fy, m.mz
             if not m.rolls:
-                mz = sim.body_moment(*c.cog_now(sim))
+                mz = body_moment_now(sim, *c.cog_now(sim))
         else:
             a = -m.acceleration(sim.t)[1]
-            fx, fz = sim.body_force()
+            fx, fz = body_force_now(sim)
             fz *= 2.0 if c.symmetric else 1.0
-            mz = sim.body_moment(*c.cog_now(sim))
+            mz = body_moment_now(sim, *c.cog_now(sim))
         row = [y, c.depth - y, -v, a, fz]
         if not c.symmetric:
             row += [x, u, math.degrees(c.angle_now(sim)),

@@ -44,7 +44,7 @@ from ..bodies import BodySet, RigidBody, rotate
 from ..config import ConfigError, _check_choice, _check_positive, toml_value
 from ..geometry import block, tank_walls, wall_layers
 from ..io.files import read_csv
-from ..surface import READOUTS, surface_pressure
+from ..surface import READOUTS, body_force_now, body_moment_now, surface_pressure
 from ..signals import CS_WINDOW, probe_peaks, smoothed_cs
 from ..state import BODY, FLUID, WALL
 from .base import Case, Setup, join_particles
@@ -313,7 +313,7 @@ class SectionForce:
 
     def sample(self, sim):
         c = self.case
-        fx, fz = sim.body_force()
+        fx, fz = body_force_now(sim)
         if c.symmetric:
             fz *= 2.0
         _, y, _, v = c.kinematics(sim)
@@ -322,7 +322,7 @@ class SectionForce:
         cs = fz / (0.5 * c.scheme.rho0 * speed * speed * c.breadth) if speed > 0 and pen > 0 else float("nan")
         row = [fz, pen / c.breadth, cs]
         if not c.symmetric:
-            row += [fx, sim.body_moment(*c.cog_now(sim))]
+            row += [fx, body_moment_now(sim, *c.cog_now(sim))]
         return row
 
 

@@ -14,8 +14,8 @@ import numpy as np
 
 from ..io.files import CsvLog
 from .entry import probe_columns
-from ..surface import (face_side, free_surface, integrate_face_force, integrate_face_moment,
-                       spray_root, surface_pressure, wetted)
+from ..surface import (body_force_now, body_moment_now, face_side, free_surface, integrate_face_force,
+                       integrate_face_moment, spray_root, surface_pressure, wetted)
 
 #: the face counts as wet next to the apex when the water touches it within this arc length
 #: of the apex (in dx; ``surface.wetted`` at s = dx/2 looks from 0 to 3.5 dx)
@@ -62,7 +62,7 @@ class WedgeForce:
 
     def sample(self, sim):
         c = self.case
-        fx, fz = sim.body_force()
+        fx, fz = body_force_now(sim)
         s = self.s
         fxp = fzp = mzp = 0.0
         faces = c.faces_now(sim)[:1] if c.symmetric else c.faces_now(sim)
@@ -80,7 +80,7 @@ class WedgeForce:
         cs = fz / (c.scheme.rho0 * v ** 3 * tau) if tau > 0 else float("nan")
         row = [fz, fzp, cs]
         if not c.symmetric:
-            row += [fx, sim.body_moment(*g), fxp, mzp]
+            row += [fx, body_moment_now(sim, *g), fxp, mzp]
         return row
 
 
