@@ -14,6 +14,7 @@ import pytest
 from slamsph.cases import StillWater
 from slamsph.interrupts import RunInterrupted
 from slamsph.validation.parallel import run_in_workers
+from slamsph.validation.pipeline import run_one
 
 
 def _todo(tmp_path, t_end, n):
@@ -24,7 +25,7 @@ def _todo(tmp_path, t_end, n):
 
 def test_runs_in_workers_give_their_records(tmp_path):
     todo = _todo(tmp_path, 0.02, 3)
-    records = run_in_workers(todo, workers=2, threads=1, quiet=True, log=print)
+    records = run_in_workers(todo, run_one, workers=2, threads=1, quiet=True, log=print)
     assert sorted(records) == sorted(todo)
     for key, rec in records.items():
         assert "error" not in rec and rec["summary"]["status"] == "completed"
@@ -45,7 +46,7 @@ def test_ctrl_c_stops_the_running_runs_and_starts_no_other(tmp_path):
 
     threading.Thread(target=interrupt_once_both_run, daemon=True).start()
     with pytest.raises(RunInterrupted) as info:
-        run_in_workers(todo, workers=2, threads=1, quiet=True, log=print)
+        run_in_workers(todo, run_one, workers=2, threads=1, quiet=True, log=print)
     assert info.value.signum == signal.SIGINT
     for key in ("sw0", "sw1"):  # stopped after a step, with what a resume needs
         summary = json.loads((tmp_path / key / "summary.json").read_text())

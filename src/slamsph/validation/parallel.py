@@ -36,11 +36,10 @@ def _worker_start(threads: int, stop_event) -> None:
     numba.set_num_threads(threads)
 
 
-def _run(key, spec, run_dir, quiet):
-    """One run in a worker; an interruption comes back as data (``RunInterrupted`` does not
-    survive pickling), a run not started after a stop as "skipped"."""
-    from .pipeline import run_one
-
+def _run(run_one, key, spec, run_dir, quiet):
+    """``run_one(spec, run_dir, quiet=, log=)`` in a worker; an interruption comes back as data
+    (``RunInterrupted`` does not survive pickling), a run not started after a stop as
+    "skipped"."""
     if _stop_event is not None and _stop_event.is_set():
         return key, None, "skipped"
     try:
@@ -49,9 +48,10 @@ def _run(key, spec, run_dir, quiet):
         return key, None, (exc.signum, str(exc.run_dir), exc.step, exc.t)
 
 
-def run_in_workers(todo: dict, *, workers: int, threads: int | None, quiet: bool, log) -> dict:
-    """The records of ``todo`` ({key: (spec, run_dir)}), run ``workers`` at a time (module
-    docstring). A worker that dies (killed, out of memory) gives its run a record with the error,
+def run_in_workers(todo: dict, run_one, *, workers: int, threads: int | None, quiet: bool, log) -> dict:
+    """The records of ``todo`` ({key: (spec, run_dir)}), each made by ``run_one(spec, run_dir,
+    quiet=, log=)`` (``pipeline.run_one``: a module-level function, pickled by its name), run
+    ``workers`` at a time (module docstring). A worker that dies (killed, out of memory) gives its run a record with the error,
     as a failed run does."""
     per_run = threads_per_worker(workers, threads)
     log(f"[validate] {len(todo)} runs, {workers} at a time, {per_run} numba thread(s) each")
@@ -73,7 +73,7 @@ def run_in_workers(todo: dict, *, workers: int, threads: int | None, quiet: bool
     main = threading.current_thread() is threading.main_thread()
     previous = {sig: signal.signal(sig, forward) for sig in (signal.SIGINT, signal.SIGTERM)} if main else {}
     try:
-        keys = {pool.submit(_run, key, spec, run_dir, quiet): key for key, (spec, run_dir) in todo.items()}
+        keys = {pool.submit(_run, run_one, key, spec, run_dir, quiet): key for key, (spec, run_dir) in todo.items()}
         pending = set(keys)
         while pending:
             done, pending = wait(pending, return_when=FIRST_COMPLETED)

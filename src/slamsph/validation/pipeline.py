@@ -100,7 +100,8 @@ def run_validation(out, *, quick: bool = False, quiet: bool = True, only: list[s
     if workers > 1 and len(todo) > 1:
         from .parallel import run_in_workers
 
-        records.update(run_in_workers(todo, workers=workers, threads=threads, quiet=quiet, log=log))
+        records.update(run_in_workers(todo, run_one, workers=workers, threads=threads, quiet=quiet,
+                                       log=log))
     else:
         for key, (spec, run_dir) in todo.items():
             records[key] = run_one(spec, run_dir, quiet=quiet, log=log)
