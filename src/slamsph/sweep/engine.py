@@ -206,7 +206,8 @@ def run_sweep(sweep, out, *, scheduler: str | None = None, workers: int | None =
         prog.update(rows.values(), running=0)
         if futures:
             _wait_for_runs(client, futures, rows, prog, lambda: write_table(table, sweep.parameters,
-                                                                              list(rows.values())))
+                                                                              list(rows.values())),
+                           local=cluster is not None)
     except KeyboardInterrupt as exc:
         from ..interrupts import Interrupted
 
@@ -231,8 +232,9 @@ def run_sweep(sweep, out, *, scheduler: str | None = None, workers: int | None =
     return SweepResult(out, list(rows.values()), table, made, submitted=len(futures))
 
 
-def _wait_for_runs(client, futures, rows, prog, write) -> None:
-    """Record each run as it ends (the table rewritten each time), the display kept moving."""
+def _wait_for_runs(client, futures, rows, prog, write, *, local: bool = False) -> None:
+    """Record each run as it ends (the table rewritten each time), the display kept moving. On
+    this machine's own cluster (``local``) a run that ends interrupted stops the sweep."""
     from distributed import as_completed
 
     pending = as_completed(list(futures), with_results=False)
@@ -250,6 +252,11 @@ def _wait_for_runs(client, futures, rows, prog, write) -> None:
             _record(rows[futures[fut].key], fut, prog)
             write()
         prog.update(rows.values(), running=_running(client, futures))
+        if local and any(rows[futures[fut].key]["status"] == "interrupted" for fut in batch):
+            # a run stopped by its own SIGINT (Ctrl-C reaches the whole process group): stop the
+            # sweep as if this process had seen it, which it may not have (measured in CI: the
+            # runs stopped, the sweep went on and exited 1 instead of 130)
+            raise KeyboardInterrupt
 
 
 def _running(client, futures) -> int:
