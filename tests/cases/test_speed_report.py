@@ -100,3 +100,27 @@ def test_gauge_scan_is_water_height_of_the_whole_column():
         fill, _ = interpolate_fluid(sim, np.full(ys.size, xg), ys, sim.particles.p)
         assert h == water_height(ys, fill, 0.0, 0.5)
     assert sum(h > 0 for h in got) >= 3 and sum(h == 0 for h in got) >= 1
+
+
+def test_the_spray_root_is_zero_before_impact():
+    """Before impact the thickness points, offset outside the face, are already in the water
+    (the old reading: a root several mm up the face); the wetted length reads 0 until the apex
+    reaches the calm water."""
+    from slamsph.cases.wedge_outputs import WettedLength
+    from slamsph.surface import spray_root
+
+    case = WedgeEntry(dx=0.012, t_end=0.02).validate()
+    sim = case_simulation(case, steps=0)
+    while sim.t < 0.004:  # the apex 2 mm above the calm water (impact at 0.005 s)
+        sim.step()
+    sim.update_cells()
+    right, _ = case.faces_now(sim)
+    assert spray_root(sim, right, offset=case.offset, root_thickness=case.root_thick) > 0
+    gauge = WettedLength(case)
+    row = dict(zip(gauge.columns, gauge.sample(sim)))
+    assert row["s_root"] == 0.0 and row["s_root_left"] == 0.0
+    while sim.t < 0.008:  # after impact the root is read again
+        sim.step()
+    sim.update_cells()
+    row = dict(zip(gauge.columns, gauge.sample(sim)))
+    assert row["s_root"] > 0 and row["s_root_left"] > 0

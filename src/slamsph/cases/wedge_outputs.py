@@ -85,9 +85,9 @@ class WedgeForce:
 
 
 class WettedLength:
-    """The spray root on the right face (and in a full run on the left) and whether each face is
-    wet next to the apex after impact (``separated_*``: 1 where the flow has separated from the
-    apex and the face runs dry)."""
+    """The spray root on the right face (and in a full run on the left; 0 before impact) and
+    whether each face is wet next to the apex after impact (``separated_*``: 1 where the flow
+    has separated from the apex and the face runs dry)."""
 
     columns = ["s_root", "x_root", "z_root", "z_root_over_Vtau"]
     columns_3dof = ["s_root_left", "z_root_left", "separated_right", "separated_left"]
@@ -99,18 +99,28 @@ class WettedLength:
     def sample(self, sim):
         c = self.case
         right, left = c.faces_now(sim)
-        s = spray_root(sim, right, offset=c.offset, root_thickness=c.root_thick)
+        pen = c.depth - c.kinematics(sim)[1]
+        s = _root(sim, c, right, pen)
         x = s * right.tx
         z = s * _face_angle(right)
-        pen = c.depth - c.kinematics(sim)[1]
         row = [s, x, z, z / pen if pen > 0 else float("nan")]
         if c.symmetric:
             return row
-        sl = spray_root(sim, left, offset=c.offset, root_thickness=c.root_thick)
+        sl = _root(sim, c, left, pen)
         row += [sl, sl * _face_angle(left)]
         for face in (right, left):
             row.append(float("nan") if pen <= sim.dx else float(not apex_wet(sim, face)))
         return row
+
+
+def _root(sim, case, face, pen: float) -> float:
+    """The face's spray root (``surface.spray_root``); 0 while the apex is above the calm water
+    (pen <= 0): the thickness is read from points ``offset`` outside the face, which are in the
+    water before the apex is (the quick start read a root 2.5-10 mm up the face in the 1.8 ms
+    before impact; the contact rule, reaching 1.5 dx, calls the apex wet 2 ms before impact)."""
+    if pen <= 0.0:
+        return 0.0
+    return spray_root(sim, face, offset=case.offset, root_thickness=case.root_thick)
 
 
 def apex_wet(sim, face) -> bool:
