@@ -54,6 +54,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from .backends.cpu_cells import make_thin_scan
 from .probes import fluid_touches, interpolate_fluid
 from .state import FLUID
 
@@ -113,8 +114,6 @@ def spray_root(sim, face: Face, *, offset: float, root_thickness: float) -> floa
     """Arc length from the apex (m) of the spray root (module docstring); 0 while dry: the
     first of the face positions s dx/2 apart whose ``face_thickness`` is below
     ``root_thickness``, found by one compiled scan that stops there (issue 23)."""
-    from .backends.cpu_cells import make_thin_scan
-
     step = 0.5 * sim.dx
     s = np.arange(0.25 * sim.dx, face.length, step)
     n_depths = np.arange(0.0, root_thickness + sim.dx, step).size
@@ -163,23 +162,23 @@ def _wet_at(s, count, dx, s_max):
 
 def _contact_count(sim, points_at, s_max: float) -> np.ndarray:
     """[0, cumulative number of touching points] along the surface's grid dx/2 apart (the
-    contact test of ``wetted``), once per step and surface."""
+    contact test of ``wetted``), once per step and surface (``surface_key``)."""
     dx = sim.dx
     step = 0.5 * dx
 
-    def grid():
-        return np.minimum(np.arange(int(math.floor(s_max / step)) + 2) * step, s_max)
-
-    def count(px, py, nx, ny):
+    def count():
+        grid = np.minimum(np.arange(int(math.floor(s_max / step)) + 2) * step, s_max)
+        px, py, nx, ny = points_at(grid)
         touch = fluid_touches(sim, px, py, nx, ny, reach=WET_REACH * dx, half_width=0.5 * dx)
         return np.concatenate([[0], np.cumsum(touch)])
 
-    key = getattr(points_at, "key", None)
-    if key is not None:
-        return step_memo(sim, "contact", (), lambda: count(*points_at(grid())), key=(key, s_max))
-    px, py, nx, ny = points_at(grid())
-    nx, ny = np.broadcast_to(nx, px.shape), np.broadcast_to(ny, px.shape)
-    return step_memo(sim, "contact", (px, py, nx, ny), lambda: count(px, py, nx, ny))
+    return step_memo(sim, "contact", count, key=(surface_key(points_at), s_max))
+
+
+def surface_key(points_at):
+    """What names a surface's points in ``step_memo``: ``points_at.key`` where it has one (a
+    face, ``face_side``; a section side and its pose), else the callable itself."""
+    return getattr(points_at, "key", points_at)
 
 
 #: per simulation: the (step, time) of its state and the measurements' shared results of that
@@ -187,35 +186,57 @@ def _contact_count(sim, points_at, s_max: float) -> np.ndarray:
 _STEP_MEMO = weakref.WeakKeyDictionary()
 
 
-def step_memo(sim, name: str, inputs: tuple, compute, *, key=None):
-    """``compute()``, or its result for the same ``inputs`` (arrays, compared by value) and
-    ``key`` (hashable, compared by ==; e.g. the Face a surface's points come from) earlier in
-    the same step of ``sim``: the measurements of one sample (probes, force, wetted length,
-    snapshots) ask for the same contact test and loads (issue 23). The state is taken to change
-    only by a step (``Simulation.step``: step_count and t)."""
+def step_memo(sim, name: str, compute, *, key=None):
+    """``compute()``, or its result for the same ``name`` and ``key`` (hashable, compared by ==;
+    e.g. the Face a surface's points come from) earlier in the same step of ``sim``: the
+    measurements of one sample (probes, force, wetted length, snapshots) ask for the same
+    contact test and loads (issue 23). The state is taken to change only by a step
+    (``Simulation.step``: step_count and t)."""
     stamp = (sim.step_count, sim.t)
     entry = _STEP_MEMO.get(sim)
     if entry is None or entry[0] != stamp:
         entry = (stamp, {})
         _STEP_MEMO[sim] = entry
-    seen = entry[1].setdefault((name, key), [])
-    for arrays, value in seen:
-        if len(arrays) == len(inputs) and all(a.shape == np.shape(b) and np.array_equal(a, b)
-                                              for a, b in zip(arrays, inputs)):
-            return value
-    value = compute()
-    seen.append((tuple(np.array(a, dtype=float) for a in inputs), value))
-    return value
+    memo = entry[1]
+    if (name, key) not in memo:
+        memo[(name, key)] = compute()
+    return memo[(name, key)]
 
 
 def body_force_now(sim) -> tuple[float, float]:
     """``sim.body_force()``, once per step for the measurements that read it (force, motion)."""
-    return step_memo(sim, "body_force", (), sim.body_force)
+    return step_memo(sim, "body_force", sim.body_force)
 
 
 def body_moment_now(sim, cx: float, cy: float) -> float:
     """``sim.body_moment(cx, cy)``, once per step and point for the measurements."""
-    return step_memo(sim, "body_moment", (), lambda: sim.body_moment(cx, cy), key=(cx, cy))
+    return step_memo(sim, "body_moment", lambda: sim.body_moment(cx, cy), key=(cx, cy))
+
+
+def _sensor_points(s, footprint: float, dx: float, s_max: float):
+    """(arc lengths, points per sensor): each sensor centred at s read at points dx/4 apart over
+    its ``footprint`` (m; 0: the point itself), clipped to [0, s_max], sensor by sensor."""
+    s = np.atleast_1d(np.asarray(s, float))
+    n_sub = 1 if footprint <= 0 else int(math.ceil(footprint / (0.25 * dx))) + 1
+    u = np.linspace(-0.5 * footprint, 0.5 * footprint, n_sub) if n_sub > 1 else np.zeros(1)
+    return np.clip(s[:, None] + u[None, :], 0.0, s_max).ravel(), n_sub
+
+
+@njit(cache=True)
+def _footprint_mean(p, wet, n_sub):
+    """Per sensor (n_sub consecutive readings): the mean of its readings p, a dry one (``wet``
+    False) counting 0; NaN where all of them are dry. One compiled call per side and sample
+    (issue 23: the numpy calls it replaces cost more, right after a step, than the arithmetic)."""
+    out = np.empty(p.size // n_sub)
+    for k in range(out.size):
+        acc = 0.0
+        wet_any = False
+        for j in range(k * n_sub, (k + 1) * n_sub):
+            if wet[j]:
+                wet_any = True
+                acc += p[j]
+        out[k] = acc / n_sub if wet_any else np.nan
+    return out
 
 
 def sensor_pressure(sim, points_at, s: np.ndarray, *, offset: float, footprint: float,
@@ -225,16 +246,11 @@ def sensor_pressure(sim, points_at, s: np.ndarray, *, offset: float, footprint: 
     dry part at 0; NaN while all of a sensor is dry. ``points_at(s)`` gives the surface points
     and their unit outward normals (px, py, nx, ny) at arc lengths s; the footprint is clipped
     to [0, s_max]."""
-    s = np.atleast_1d(np.asarray(s, float))
-    n_sub = 1 if footprint <= 0 else int(math.ceil(footprint / (0.25 * sim.dx))) + 1
-    u = np.linspace(-0.5 * footprint, 0.5 * footprint, n_sub) if n_sub > 1 else np.zeros(1)
-    ss = np.clip(s[:, None] + u[None, :], 0.0, s_max).ravel()
+    ss, n_sub = _sensor_points(s, footprint, sim.dx, s_max)
     px, py, nx, ny = points_at(ss)
     _, p = interpolate_fluid(sim, px + offset * nx, py + offset * ny, sim.particles.p)
-    p = np.where(wetted(sim, points_at, ss, s_max=s_max), p, np.nan).reshape(s.size, n_sub)
-    wet = np.isfinite(p)
-    mean = np.where(wet, p, 0.0).mean(axis=1)
-    return np.where(wet.any(axis=1), mean, np.nan)
+    # a point without fluid in reach (NaN Shepard value) reads as dry
+    return _footprint_mean(p, wetted(sim, points_at, ss, s_max=s_max) & np.isfinite(p), n_sub)
 
 
 def integrate_face_force(s: np.ndarray, p: np.ndarray, face: Face) -> tuple[float, float]:
@@ -279,7 +295,7 @@ class BodyLoads:
 def body_loads(sim) -> BodyLoads:
     """The reactions -m_i fb_i of the real fluid particles with a body share fb_i (module
     docstring); computed once per step of ``sim`` (``step_memo``)."""
-    return step_memo(sim, "loads", (), lambda: _body_loads(sim))
+    return step_memo(sim, "loads", lambda: _body_loads(sim))
 
 
 def _body_loads(sim) -> BodyLoads:
@@ -345,7 +361,7 @@ def _smoothed_loads(ss, si, qi, h, s_max):
 def _assign_loads(sim, sides, loads: BodyLoads, reach: float):
     """For each side, the (arc lengths, normal loads) of the loads whose nearest surface point,
     over all sides, is on it within ``reach`` (m); sides are (points_at, s_max). Once per step
-    and set of sides (``step_memo``: by the sides' ``points_at.key`` where all have one)."""
+    and set of sides (``step_memo``, ``surface_key``)."""
     step = sim.dx / 8.0
 
     def surface_points():
@@ -361,17 +377,9 @@ def _assign_loads(sim, sides, loads: BodyLoads, reach: float):
         return (np.vstack(pts), np.concatenate(side_of), np.concatenate(s_of),
                 np.concatenate(nx_of), np.concatenate(ny_of))
 
-    def assign(arrays):
-        return _nearest_side(loads, len(sides), *arrays, reach)
-
-    keys = tuple(getattr(points_at, "key", None) for points_at, _ in sides)
-    if all(k is not None for k in keys):
-        key = (keys, tuple(s_max for _, s_max in sides), reach)
-        return step_memo(sim, "assigned", (), lambda: assign(surface_points()), key=key)
-    arrays = surface_points()
-    pts, side_of, _, nx_of, ny_of = arrays
-    return step_memo(sim, "assigned", (pts, side_of, nx_of, ny_of, np.array([reach])),
-                     lambda: assign(arrays))
+    key = (tuple((surface_key(points_at), s_max) for points_at, s_max in sides), reach)
+    return step_memo(sim, "assigned", lambda: _nearest_side(loads, len(sides), *surface_points(), reach),
+                     key=key)
 
 
 def _nearest_side(loads: BodyLoads, n_sides, pts, side_of, s_of, nx_of, ny_of, reach):
@@ -409,38 +417,15 @@ def reaction_pressure(sim, sides, s_list, *, footprint: float) -> list[np.ndarra
     support = sim.scheme.kernel.support
     assigned = _assign_loads(sim, sides, body_loads(sim), reach=support * sim.h + sim.dx)
     h = REACTION_SMOOTHING * sim.h
-    n_sub = 1 if footprint <= 0 else int(math.ceil(footprint / (0.25 * sim.dx))) + 1
-    u = np.linspace(-0.5 * footprint, 0.5 * footprint, n_sub) if n_sub > 1 else np.zeros(1)
     out = []
     for (points_at, s_max), (si, qi), s in zip(sides, assigned, s_list):
-        s = np.atleast_1d(np.asarray(s, float))
-        ss = np.clip(s[:, None] + u[None, :], 0.0, s_max).ravel()
+        ss, n_sub = _sensor_points(s, footprint, sim.dx, s_max)
         # each load mirrored about both ends of the side: the part of its kernel beyond an end
         # folds back onto the side, so that the integral keeps every load (and a uniform load
         # still reads uniform up to the ends)
-        out.append(_sensor_readings(
-            ss, n_sub, np.ascontiguousarray(si, dtype=np.float64),
-            np.ascontiguousarray(qi, dtype=np.float64), h, float(s_max),
-            wetted(sim, points_at, ss, s_max=s_max)))
-    return out
-
-
-@njit(cache=True)
-def _sensor_readings(ss, n_sub, si, qi, h, s_max, wet):
-    """Per sensor (n_sub consecutive arc lengths of ``ss``): the mean of the smoothed loads
-    (``_smoothed_loads``) at its points, a dry point (``wet`` False) counting 0, NaN where all
-    its points are dry. One compiled call per side and sample (issue 23: the numpy calls it
-    replaces cost more, right after a step, than the arithmetic)."""
-    p = _smoothed_loads(ss, si, qi, h, s_max)
-    out = np.empty(ss.size // n_sub)
-    for k in range(out.size):
-        acc = 0.0
-        wet_any = False
-        for j in range(k * n_sub, (k + 1) * n_sub):
-            if wet[j]:
-                wet_any = True
-                acc += p[j]
-        out[k] = acc / n_sub if wet_any else np.nan
+        p = _smoothed_loads(ss, np.ascontiguousarray(si, dtype=np.float64),
+                            np.ascontiguousarray(qi, dtype=np.float64), h, float(s_max))
+        out.append(_footprint_mean(p, wetted(sim, points_at, ss, s_max=s_max), n_sub))
     return out
 
 
