@@ -303,13 +303,13 @@ SERIAL_POINTS = 4096
 
 @lru_cache(maxsize=None)
 def _interpolation_point(w_fn, support):
-    """The sums at one point k of ``make_interpolation_loop``: (sum_j V_j W_kj, sum_j V_j f_j
-    W_kj) over the FLUID particles j."""
+    """The sums at one point (qx, qy) of ``make_interpolation_loop``: (sum_j V_j W_j, sum_j V_j
+    f_j W_j) over the FLUID particles j."""
 
     @njit(inline="always")
-    def point(k, px, py, x, y, f, m, rho, kind, cell_start, order, grid_x0, grid_y0,
+    def point(qx, qy, x, y, f, m, rho, kind, cell_start, order, grid_x0, grid_y0,
               inv_cell, ncx, ncy, h, support2):
-        c = cell_index(px[k], py[k], grid_x0, grid_y0, inv_cell, ncx, ncy)
+        c = cell_index(qx, qy, grid_x0, grid_y0, inv_cell, ncx, ncy)
         a = 0.0
         b = 0.0
         for dyc in range(-1, 2):
@@ -318,8 +318,8 @@ def _interpolation_point(w_fn, support):
                 j = np.uint64(order[kk])
                 if kind[j] != FLUID:
                     continue
-                dx = px[k] - x[j]
-                dy = py[k] - y[j]
+                dx = qx - x[j]
+                dy = qy - y[j]
                 r2 = dx * dx + dy * dy
                 if r2 >= support2:
                     continue
@@ -345,7 +345,7 @@ def make_interpolation_loop(w_fn, support):
              inv_cell, ncx, ncy, h, vsum, fsum):
         support2 = (support * h) ** 2
         for k in prange(px.shape[0]):  # range where compiled without parallel=True
-            vsum[k], fsum[k] = point(k, px, py, x, y, f, m, rho, kind, cell_start, order,
+            vsum[k], fsum[k] = point(px[k], py[k], x, y, f, m, rho, kind, cell_start, order,
                                      grid_x0, grid_y0, inv_cell, ncx, ncy, h, support2)
 
     threaded = cached(njit(parallel=True)(loop))
@@ -363,28 +363,25 @@ def make_thin_scan(w_fn, support):
     with the unit outward normal (nx, ny)), the fluid thickness along the normal is the first
     depth d = i * step (i < n_depths) where the fill fraction sum_j V_j W (FLUID j, as
     ``make_interpolation_loop``) at the point + (offset + d) n falls below 1/2, n_depths * step
-    where it never does; returns the first k whose thickness is below ``thin``, -1 if none. Each column
-    stops at its first dry depth or at the depth ``thin`` (below it all wet: not thin), and the
-    scan at the first thin column (``surface.spray_root``;
-    one thread: a few hundred points a step, issue 23)."""
+    where it never does; returns the first k whose thickness is below ``thin``, -1 if none. Each
+    column stops at its first dry depth or at the depth ``thin`` (below it all wet: not thin),
+    and the scan at the first thin column (``surface.spray_root``; one thread: a few hundred
+    points a step, issue 23). The unused second sum is of the masses (f = m)."""
     point = _interpolation_point(w_fn, support)
 
     @njit
     def scan(bx, by, nx, ny, offset, step, n_depths, thin, x, y, m, rho, kind, cell_start,
              order, grid_x0, grid_y0, inv_cell, ncx, ncy, h):
         support2 = (support * h) ** 2
-        qx = np.empty(1)
-        qy = np.empty(1)
         for k in range(bx.shape[0]):
             thickness = n_depths * step
             for i in range(n_depths):
                 depth = i * step
                 if depth >= thin:
                     break  # wet up to here: the thickness is at least ``thin``, not thin
-                qx[0] = bx[k] + (offset + depth) * nx
-                qy[0] = by[k] + (offset + depth) * ny
-                fill, _ = point(0, qx, qy, x, y, m, m, rho, kind, cell_start, order, grid_x0,
-                                grid_y0, inv_cell, ncx, ncy, h, support2)
+                fill, _ = point(bx[k] + (offset + depth) * nx, by[k] + (offset + depth) * ny, x, y,
+                                m, m, rho, kind, cell_start, order, grid_x0, grid_y0, inv_cell,
+                                ncx, ncy, h, support2)
                 if fill < 0.5:
                     thickness = depth
                     break
@@ -409,13 +406,10 @@ def make_height_scan(w_fn, support):
     def scan(xg, ys, floor, threshold, x, y, m, rho, kind, cell_start, order, grid_x0, grid_y0,
              inv_cell, ncx, ncy, h):
         support2 = (support * h) ** 2
-        qx = np.full(1, xg)
-        qy = np.empty(1)
         filled = False
         f_prev = 0.0
         for k in range(ys.shape[0]):
-            qy[0] = ys[k]
-            f, _ = point(0, qx, qy, x, y, m, m, rho, kind, cell_start, order, grid_x0, grid_y0,
+            f, _ = point(xg, ys[k], x, y, m, m, rho, kind, cell_start, order, grid_x0, grid_y0,
                          inv_cell, ncx, ncy, h, support2)
             if not filled:
                 filled = f >= threshold
