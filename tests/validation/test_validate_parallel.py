@@ -25,8 +25,9 @@ def _todo(tmp_path, t_end, n):
 
 def test_runs_in_workers_give_their_records(tmp_path):
     todo = _todo(tmp_path, 0.02, 3)
-    records = run_in_workers(todo, run_one, workers=2, threads=1, quiet=True, log=print)
-    assert sorted(records) == sorted(todo)
+    done = run_in_workers(todo, run_one, workers=2, threads=1, quiet=True, log=print)
+    records = done.records
+    assert sorted(records) == sorted(todo) and not done.failed
     for key, rec in records.items():
         assert "error" not in rec and rec["summary"]["status"] == "completed"
         assert json.loads((tmp_path / key / "summary.json").read_text())["threads"] == 1
@@ -52,3 +53,13 @@ def test_ctrl_c_stops_the_running_runs_and_starts_no_other(tmp_path):
         summary = json.loads((tmp_path / key / "summary.json").read_text())
         assert summary["status"] == "interrupted" and (tmp_path / key / "checkpoint.npz").exists()
     assert not (tmp_path / "sw2").exists()  # never started
+
+
+def _die(spec, run_dir, *, quiet, log):
+    os._exit(3)  # a worker killed mid-run (out of memory, kill -9)
+
+
+def test_a_worker_that_dies_gives_its_run_an_error_not_a_hang(tmp_path):
+    done = run_in_workers(_todo(tmp_path, 0.02, 2), _die, workers=2, threads=1, quiet=True, log=print)
+    assert not done.records and sorted(done.failed) == ["sw0", "sw1"]
+    assert all("worker process failed" in e for e in done.failed.values())

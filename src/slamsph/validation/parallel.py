@@ -6,9 +6,10 @@ issue 23). A worker compiles the loops of the schemes it runs (numba compiles pe
 
 Signals: an idle worker ignores SIGINT (a Ctrl-C reaches every process of the terminal's group);
 a running one stops after its current step and writes its checkpoint (``runner.run_case``,
-``interrupts.StopRequests``). The parent passes a SIGINT or SIGTERM it gets on to the workers (as
-SIGINT: an idle worker ignores it), starts no further run, waits for the running ones to save, and raises ``RunInterrupted`` for
-the first that stopped, so that the same command continues the plan.
+``interrupts.StopRequests``). The parent passes a SIGINT or SIGTERM it gets on to the workers
+(as SIGINT: an idle worker ignores it), starts no further run, waits for the running ones to
+save, and raises ``RunInterrupted`` for the first that stopped, so that the same command
+continues the plan.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import os
 import signal
 import threading
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from dataclasses import dataclass, field
 from multiprocessing import get_context
 
 from ..interrupts import RunInterrupted
@@ -48,14 +50,23 @@ def _run(run_one, key, spec, run_dir, quiet):
         return key, None, (exc.signum, str(exc.run_dir), exc.step, exc.t)
 
 
-def run_in_workers(todo: dict, run_one, *, workers: int, threads: int | None, quiet: bool, log) -> dict:
-    """The records of ``todo`` ({key: (spec, run_dir)}), each made by ``run_one(spec, run_dir,
-    quiet=, log=)`` (``pipeline.run_one``: a module-level function, pickled by its name), run
-    ``workers`` at a time (module docstring). A worker that dies (killed, out of memory) gives its run a record with the error,
-    as a failed run does."""
+@dataclass
+class WorkerResults:
+    """The records of the runs that ended, by key; the runs whose worker died (killed, out of
+    memory), with the error."""
+
+    records: dict = field(default_factory=dict)
+    failed: dict = field(default_factory=dict)
+
+
+def run_in_workers(todo: dict, run_one, *, workers: int, threads: int | None, quiet: bool,
+                   log) -> WorkerResults:
+    """The runs of ``todo`` ({key: (spec, run_dir)}), each made by ``run_one(spec, run_dir,
+    quiet=, log=)`` (``pipeline.run_one``: a module-level function, pickled by its name),
+    ``workers`` at a time (module docstring)."""
     per_run = threads_per_worker(workers, threads)
     log(f"[validate] {len(todo)} runs, {workers} at a time, {per_run} numba thread(s) each")
-    records, stopped, signals = {}, [], []
+    results, stopped, signals = WorkerResults(), [], []
     context = get_context("spawn")
     stop = context.Event()
     pool = ProcessPoolExecutor(max_workers=workers, mp_context=context,
@@ -86,24 +97,21 @@ def run_in_workers(todo: dict, run_one, *, workers: int, threads: int | None, qu
                 try:
                     key, rec, interrupted = fut.result()
                 except Exception as exc:  # the worker died
-                    key = keys[fut]
-                    spec, run_dir = todo[key]
-                    rec = {"key": key, "label": spec.label, "run_dir": str(run_dir), "case": spec.case.name,
-                           "resumed": False, "error": f"worker process failed: {type(exc).__name__}: {exc}"}
-                    log(f"[validate] {key}: {rec['error']}")
-                    interrupted = None
+                    results.failed[keys[fut]] = f"worker process failed: {type(exc).__name__}: {exc}"
+                    log(f"[validate] {keys[fut]}: {results.failed[keys[fut]]}")
+                    continue
                 if interrupted == "skipped":
                     continue
                 if interrupted:
                     stopped.append(interrupted)
                 else:
-                    records[key] = rec
+                    results.records[key] = rec
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
         for sig, handler in previous.items():
             signal.signal(sig, handler)
-    if stopped or signals:
-        first = next(iter(todo.values()))[1].parent
-        signum, run_dir, step, t = stopped[0] if stopped else (signals[0], str(first), 0, 0.0)
-        raise RunInterrupted(signals[0] if signals else signum, run_dir, step=step, t=t)
-    return records
+    if stopped or signals:  # the signal this process got, else the one the first stopped run got
+        plan_dir = str(next(iter(todo.values()))[1].parent)
+        run_signum, run_dir, step, t = stopped[0] if stopped else (None, plan_dir, 0, 0.0)
+        raise RunInterrupted(signals[0] if signals else run_signum, run_dir, step=step, t=t)
+    return results

@@ -28,10 +28,15 @@ def _same_config(run_dir: Path, case) -> bool:
     return path.exists() and same_configuration(path.read_text(encoding="utf-8"), case)
 
 
+def _record(spec, run_dir: Path, **fields) -> dict:
+    """A run's record for the report: which run, where, and ``fields``."""
+    return {"key": spec.key, "label": spec.label, "run_dir": str(run_dir), "case": spec.case.name, **fields}
+
+
 def run_one(spec, run_dir: Path, *, quiet: bool, log) -> dict:
     """Run one spec unless its folder is complete; returns its record for the report."""
     summary_path = run_dir / "summary.json"
-    rec = {"key": spec.key, "label": spec.label, "run_dir": str(run_dir), "case": spec.case.name}
+    rec = _record(spec, run_dir)
     if summary_path.exists():
         if not _same_config(run_dir, spec.case):
             raise ConfigError(f"run folder {run_dir} holds a finished run with a different configuration; "
@@ -86,8 +91,7 @@ def run_validation(out, *, quick: bool = False, quiet: bool = True, only: list[s
         run_dir = out / "runs" / key
         selected = only is None or any(key.startswith(p) for p in only)
         if report_only or not selected:
-            rec = {"key": key, "label": spec.label, "run_dir": str(run_dir), "case": spec.case.name,
-                   "resumed": True}
+            rec = _record(spec, run_dir, resumed=True)
             if (run_dir / "summary.json").exists() and not _same_config(run_dir, spec.case):
                 rec["error"] = "stale: its folder holds a run of another configuration (not reported)"
             elif (run_dir / "summary.json").exists():
@@ -100,8 +104,10 @@ def run_validation(out, *, quick: bool = False, quiet: bool = True, only: list[s
     if workers > 1 and len(todo) > 1:
         from .parallel import run_in_workers
 
-        records.update(run_in_workers(todo, run_one, workers=workers, threads=threads, quiet=quiet,
-                                       log=log))
+        done = run_in_workers(todo, run_one, workers=workers, threads=threads, quiet=quiet, log=log)
+        records.update(done.records)
+        for key, error in done.failed.items():
+            records[key] = _record(*todo[key], resumed=False, error=error)
     else:
         for key, (spec, run_dir) in todo.items():
             records[key] = run_one(spec, run_dir, quiet=quiet, log=log)
