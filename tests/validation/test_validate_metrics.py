@@ -260,3 +260,49 @@ def test_an_empty_ladder_panel_says_why():
     records = {"k": {"summary": {"status": "unstable", "t_end": 0.0114}}}
     assert "went unstable at tau = 6.4 ms" in _no_signal_title("rung", "k", plan, records)
     assert _no_signal_title("rung", "k", plan, {}) == "rung: no run"
+
+
+def _fake_wedge_run(run, th, *, dx, times, scale):
+    """A run folder with the files the penetration figure reads: snapshots of the theory's cp
+    times ``scale``, and force.csv / wetted.csv at the theory's values."""
+    sol = th["solution"]
+    z = np.linspace(0.0, 1.5, 301)
+    for t in times:
+        _write_snapshot(run / f"pressure_distribution_t{t:.4f}.csv", z, scale * np.nan_to_num(sol.cp(z)))
+    taus = np.linspace(0.001, 0.02, 20)
+    with CsvLog(run / "force.csv", ["t", "tau", "Fz", "Fz_pressure", "Cs"]) as log:
+        for tau in taus:
+            log.write([tau + 0.005, tau, 1.0, 1.0, th["force_coefficient"]])
+    with CsvLog(run / "wetted.csv", ["t", "tau", "s_root", "x_root", "z_root", "z_root_over_Vtau"]) as log:
+        for tau in taus:
+            log.write([tau + 0.005, tau, 0.0, 0.0, 0.0, th["zeta_spray_root"]])
+
+
+def test_snapshot_errors_by_penetration_and_their_figure(tmp_path, th30):
+    """Each snapshot on its own, at its penetration V tau / dx (tau from the impact time): the
+    theory's own profile scaled by 1.1 has a cp_max error of +10% at every snapshot; the figure
+    of the resolution study is drawn from such run folders."""
+    from types import SimpleNamespace
+
+    from slamsph.validation.checks import fig_penetration_scaling, snapshot_errors_by_penetration
+
+    case = SimpleNamespace(velocity=2.0, dx=0.002, deadrise=30.0, breadth=0.2, gap=0.01,
+                           impact_time=lambda: 0.005)
+    times = [0.0100, 0.0150]
+    runs = {}
+    for name, scale in (("a", 1.1), ("b", 1.0)):
+        runs[name] = tmp_path / name
+        runs[name].mkdir()
+        _fake_wedge_run(runs[name], th30, dx=case.dx, times=times, scale=scale)
+    e = snapshot_errors_by_penetration(case, runs["a"], th30)
+    np.testing.assert_allclose(e["penetration"], [2.0 * 0.005 / 0.002, 2.0 * 0.010 / 0.002])
+    np.testing.assert_allclose(e["cp_max_rel_error"], [0.1, 0.1], atol=0.01)
+    assert np.all(e["rms_cp_error_over_cpmax"] > 0.02)
+    assert np.all(snapshot_errors_by_penetration(case, runs["b"], th30)["rms_cp_error_over_cpmax"] < 0.01)
+    plan = SimpleNamespace(default_res={30.0: [(0.002, "a"), (0.001, "b")]},
+                           runs={k: SimpleNamespace(case=case) for k in runs})
+    records = {k: {"run_dir": str(v)} for k, v in runs.items()}
+    (tmp_path / "fig").mkdir()
+    out = fig_penetration_scaling(tmp_path / "fig", plan, records, {30.0: th30}, 30.0)
+    assert out is not None and (tmp_path / "fig" / "penetration_wedge30.png").stat().st_size > 10_000
+    assert fig_penetration_scaling(tmp_path / "fig", plan, {}, {30.0: th30}, 30.0) is None  # no runs

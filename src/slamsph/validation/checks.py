@@ -146,6 +146,16 @@ def checks_section(d, plan, flat, records, figures=None) -> None:
             d.table(header, rows)
             if figures and f"root_region{beta:g}" in figures:
                 d.img(figures[f"root_region{beta:g}"], f"free surface at the spray root, {beta:g} deg")
+            if figures and f"penetration{beta:g}" in figures:
+                spans = ", ".join(f"{lo:.0f}-{hi:.0f} (dx = {dx * 1000:g} mm)" for dx, (lo, hi) in
+                                  _comparison_penetrations(plan, items))
+                d.p("The same runs against the penetration in particle spacings, V tau / dx. The wedge at "
+                    "constant speed without gravity has no length scale but dx: where the runs of the "
+                    "resolutions lie on each other, a run's departure from similarity is a function of "
+                    "V tau / dx alone, and a finer dx moves the fixed comparison times further along that "
+                    f"curve. The comparison snapshots lie at V tau / dx = {spans}.")
+                d.img(figures[f"penetration{beta:g}"],
+                      f"body force and spray root against V tau / dx, {beta:g} deg")
     if plan.cylinder_default:
         rows = [[f"{dx * 1000:g} mm", flat.get(f"default_cylinder_dx{_dx_tag(dx)}.cs_mean_window"),
                  _pct(flat.get(f"default_cylinder_dx{_dx_tag(dx)}.cs_cw_mean_rel_error")),
@@ -229,3 +239,96 @@ def fig_root_region(fig_dir, plan, records, theories, beta):
                  "(SPH: the column scan of the free surface, which stops at the face: the jet is not drawn)",
                  fontsize=8)
     return _save(fig, fig_dir / f"root_region_wedge{beta:g}.png")
+
+
+
+def _comparison_penetrations(plan, items) -> list:
+    """(dx, (first, last) V tau / dx of the comparison times) of each run of a resolution study."""
+    from .plan import wedge_time_groups
+
+    out = []
+    for dx, key in items:
+        case = plan.runs[key].case
+        groups = wedge_time_groups(case.deadrise, case.velocity, case.breadth, case.gap)
+        taus = [t - case.impact_time() for g in groups for t in g["times"]]
+        out.append((dx, (case.velocity * min(taus) / dx, case.velocity * max(taus) / dx)))
+    return out
+
+
+def snapshot_errors_by_penetration(case, run_dir, th: dict) -> dict:
+    """Every pressure snapshot of a wedge run on its own (``metrics.profile_metrics``): the
+    penetration in particle spacings V tau / dx at its time, its cp_max error and its RMS cp
+    error over cp_max (arrays in time order)."""
+    rows = []
+    for f in M.list_snapshots(run_dir):
+        t = float(Path(f).stem.split("_t")[-1])
+        cp, n = M.wedge_profile(run_dir, [t])
+        m = M.profile_metrics(M.ZETA_GRID, cp, th) if n else {}
+        if m.get("cp_max_rel_error") is not None:
+            rows.append((case.velocity * (t - case.impact_time()) / case.dx, m["cp_max_rel_error"],
+                         m["rms_cp_error_over_cpmax"]))
+    a = np.array(rows, float).reshape(-1, 3)
+    return {"penetration": a[:, 0], "cp_max_rel_error": a[:, 1], "rms_cp_error_over_cpmax": a[:, 2]}
+
+
+def _draw_run_by_penetration(axes, case, run: Path, th: dict, color: str, label: str) -> None:
+    """One run's curves on the four axes of ``fig_penetration_scaling``."""
+    ax_cp, ax_rms, ax_f, ax_r = axes
+    snaps = snapshot_errors_by_penetration(case, run, th)
+    ax_cp.plot(snaps["penetration"], 100 * snaps["cp_max_rel_error"], "o", ms=3.5, color=color, label=label)
+    ax_rms.plot(snaps["penetration"], 100 * snaps["rms_cp_error_over_cpmax"], "o", ms=3.5, color=color)
+    f, w = read_csv(run / "force.csv"), read_csv(run / "wetted.csv")
+    ok = f["tau"] > 0
+    ax_f.plot(case.velocity * f["tau"][ok] / case.dx, f["Cs"][ok] / th["force_coefficient"], lw=0.7, color=color)
+    ok = w["tau"] > 0
+    ax_r.plot(case.velocity * w["tau"][ok] / case.dx, w["z_root_over_Vtau"][ok] / th["zeta_spray_root"],
+              lw=0.7, color=color)
+
+
+def fig_penetration_scaling(fig_dir, plan, records, theories, beta):
+    """The default scheme at each resolution of its study, over the penetration in particle
+    spacings V tau / dx: each pressure snapshot's cp_max error and RMS cp error (single
+    snapshots), Cs = Fz/(rho V^3 tau) over the similarity solution's (raw samples of force.csv)
+    and z_root/(V tau) over the theory's (wetted.csv). A constant-speed wedge without gravity
+    has no length scale but dx, so where the runs of all resolutions lie on each other a run's
+    departure from similarity is a function of V tau / dx alone."""
+    import matplotlib.pyplot as plt
+
+    from .figures import _save
+
+    items = plan.default_res.get(beta)
+    if not items:
+        return None
+    th = theories[beta]
+    fig, axes = plt.subplots(4, 1, figsize=(8, 10.5), sharex=True, constrained_layout=True)
+    drawn = False
+    for k, (dx, key) in enumerate(items):
+        run = Path((records.get(key) or {}).get("run_dir", ""))
+        if all((run / name).exists() for name in ("force.csv", "wetted.csv")):
+            _draw_run_by_penetration(axes, plan.runs[key].case, run, th, f"C{k}", f"dx = {dx * 1000:g} mm")
+            drawn = True
+    if not drawn:
+        plt.close(fig)
+        return None
+    ax_cp, ax_rms, ax_f, ax_r = axes
+    for ax, lims in ((ax_cp, (-3.0, 3.0)), (ax_rms, (5.0,)), (ax_f, (0.97, 1.03)), (ax_r, (0.95, 1.05))):
+        for lim in lims:
+            ax.axhline(lim, color="k", lw=0.8, ls=":")
+        ax.grid(True, alpha=0.3)
+    ax_cp.axhline(0.0, color="k", lw=1)
+    ax_f.axhline(1.0, color="k", lw=1)
+    ax_r.axhline(1.0, color="k", lw=1)
+    ax_cp.set_ylabel("cp_max error (%),\neach snapshot")
+    ax_rms.set_ylabel("RMS cp error / cp_max (%),\neach snapshot")
+    ax_f.set_ylabel("Cs / theory's\n(raw samples)")
+    ax_r.set_ylabel("spray root z/(V tau)\n/ theory's")
+    ax_cp.set_ylim(-40, 40)
+    ax_rms.set_ylim(0, 30)
+    ax_f.set_ylim(0.6, 1.4)
+    ax_r.set_ylim(0.6, 1.4)
+    ax_cp.legend(fontsize=8)
+    ax_r.set_xlabel("penetration V tau / dx (particle spacings)")
+    ax_cp.set_title(f"wedge {beta:g} deg, default scheme, against the penetration in particle spacings "
+                    f"(dotted: the targets of issue 19)\ncp_max: {th['cp_max_source']}; force, root: "
+                    "slamsph.theory.similarity", fontsize=8)
+    return _save(fig, fig_dir / f"penetration_wedge{beta:g}.png")

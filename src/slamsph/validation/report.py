@@ -202,11 +202,12 @@ def write_report(out, plan, records, *, pipeline_wall_s: float, log=print) -> di
     fig("sensitivity", lambda: _fig_sensitivity(fig_dir, plan, detail, theories[plan.sens_deadrise]))
     from .ladder import fig_ladder_probes
 
-    from .checks import fig_root_region
+    from .checks import fig_penetration_scaling, fig_root_region
 
     for beta in sorted({b for _, _, keys in plan.ladder for b in keys}):
         fig(f"ladder_probes{beta:g}", lambda: fig_ladder_probes(fig_dir, plan, detail, beta, records))
         fig(f"root_region{beta:g}", lambda: fig_root_region(fig_dir, plan, records, theories, beta))
+        fig(f"penetration{beta:g}", lambda: fig_penetration_scaling(fig_dir, plan, records, theories, beta))
     fig("marin", lambda: _fig_marin(fig_dir, plan, detail))
     fig("front", lambda: _fig_front(fig_dir, plan, detail))
     fig("cylinder", lambda: _fig_cylinder(fig_dir, plan, records))
