@@ -27,7 +27,8 @@ from typing import Callable
 import numpy as np
 from numba import njit, prange
 
-from .backends.cpu_cells import make_height_scan, make_interpolation_loop
+from .backends.cpu_cells import make_interpolation_loop
+from .backends.cpu_scans import make_height_scan
 from .state import FLUID
 
 
@@ -105,7 +106,7 @@ class HeightGauges:
 
     def sample(self, sim) -> list[float]:
         """``water_height`` of the fill fraction at heights dx/4 apart, each column scanned up
-        to its surface only (``backends.cpu_cells.make_height_scan``)."""
+        to its surface only (``backends.cpu_scans.make_height_scan``)."""
         step = sim.dx / 4.0
         ys = np.arange(self.floor + 0.5 * step, self.top, step)
         kern = sim.scheme.kernel

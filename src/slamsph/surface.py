@@ -37,12 +37,20 @@ Face pressure from the body's reaction (``readout = "reaction"``)
     for the fluid read-out (a sharp-edged sum of the loads on the footprint flickers as
     particles cross its edges: a 2 cm probe of 4 mm on the 30 deg wedge at dx = 1.6 mm had a
     noise of 19% of cp_max). Dry points read NaN by the same rule as the fluid read-out.
-Wetted length (spray root)
+Spray root (turnover point)
+    As the similarity solution defines it (``theory.similarity``): the turnover point of the
+    free surface, where the surface turns from the bulk into the jet, normal to the body: its
+    point nearest to the apex measured along the body. The surface is the fill fraction's 1/2
+    level, read on lines parallel to the face (``spray_root_turnover``). At 45 deg, dx = 1.6 mm
+    (prototype on particle frames, issue 19) it fell from +3.9% of the theory's at V tau = 22 dx
+    to +1.3% at 39 dx, where the root by thickness (below) stayed 7-12% above.
+Root by thickness (wetted length)
     Along the face, at points a distance ``offset`` outside it, the fluid thickness measured
     along the outward normal (the distance to where the fill fraction falls below 1/2). The
-    spray root is the first point, going up the face from the apex, where the thickness drops
+    root is the first point, going up the face from the apex, where the thickness drops
     below ``root_thickness`` (default 3 dx): the thin jet above it is not counted as wetted,
-    in the spirit of Wagner's theory, where the wetted length ends at the root of the jet.
+    in the spirit of Wagner's theory, where the wetted length ends at the root of the jet. A
+    threshold in dx is a point in the jet, beyond the turnover point.
 """
 
 from __future__ import annotations
@@ -54,7 +62,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from .backends.cpu_cells import make_thin_scan
+from .backends.cpu_scans import make_thin_scan, make_turnover_scan
 from .probes import fluid_touches, interpolate_fluid
 from .state import FLUID
 
@@ -126,6 +134,39 @@ def spray_root(sim, face: Face, *, offset: float, root_thickness: float) -> floa
     if k < 0:
         return float(face.length)
     return 0.0 if k == 0 else float(s[k - 1] + 0.5 * (s[k] - s[k - 1]))
+
+
+#: the nearest line of the turnover scan to the face, in dx: the fluid's fill fraction is
+#: reduced within about a spacing of a dynamic boundary (its particles are not fluid)
+TURNOVER_NEAREST = 1.5
+
+
+def spray_root_turnover(sim, face: Face, *, depth: float) -> tuple[float, float]:
+    """The spray root as the similarity solution defines it (``theory.similarity``: the
+    turnover point of the free surface, where the surface is normal to the body, its point
+    nearest to the apex measured along the body): (s, n), the arc length from the apex of the
+    turnover point's foot on the face and its distance from the face (m). The free surface is
+    the fill fraction's 1/2 level (as ``free_surface``), read on lines parallel to the face
+    dx/2 apart, from ``depth`` (the apex's depth below the calm water: the outer surface lies
+    closer) down to ``TURNOVER_NEAREST`` dx, at points dx/2 apart along each (one compiled
+    scan, ``backends.cpu_scans.make_turnover_scan``). (0, 0) while the apex is less than that
+    deep; (face length, -1) where the water reaches the end of the face on every line; NaN
+    where the nearest point lies on the farthest line: the surface still comes nearer further
+    out, and the scan has found no turnover (the early entry at a coarse dx: at dx = 5 mm on
+    the 30 deg wedge until V tau ~ 6 dx)."""
+    dx = sim.dx
+    n_lo = TURNOVER_NEAREST * dx
+    if depth <= n_lo:
+        return 0.0, 0.0
+    kern = sim.scheme.kernel
+    p, g, c = sim.particles, sim.grid, sim.cells
+    s, n = make_turnover_scan(kern.w, kern.support)(
+        face.x0, face.y0, face.tx, face.ty, face.nx, face.ny, n_lo, depth, 0.5 * dx, 0.5 * dx,
+        face.length, p.x, p.y, p.m, p.rho, p.kind, c.cell_start, c.order, g.xmin, g.ymin,
+        1.0 / g.cell_size, g.ncx, g.ncy, sim.h)
+    if n == depth:
+        return math.nan, math.nan
+    return float(s), float(n)
 
 
 #: the water touches a surface point when a fluid particle lies within this many dx of it

@@ -124,3 +124,54 @@ def test_the_spray_root_is_zero_before_impact():
     sim.update_cells()
     row = dict(zip(gauge.columns, gauge.sample(sim)))
     assert row["s_root"] > 0 and row["s_root_left"] > 0
+
+
+def _turnover_by_definition(sim, face, depth):
+    """The turnover point read line by line from s = 0 (``surface.spray_root_turnover``'s
+    definition): the first crossing of the fill fraction's 1/2 level on each line parallel to
+    the face, the nearest over the lines; NaN where that is the farthest line."""
+    from slamsph.surface import TURNOVER_NEAREST
+
+    dx = sim.dx
+    ds = dn = 0.5 * dx
+    n_lo, s_max = TURNOVER_NEAREST * dx, face.length
+    i_max = int(np.ceil(s_max / ds))
+    best = (s_max, -1.0)
+    for k in range(int((depth - n_lo) / dn) + 1):
+        n = depth - k * dn
+        px, py = face.x0 + n * face.nx, face.y0 + n * face.ny
+        s = np.minimum(np.arange(i_max + 1) * ds, s_max)
+        fill = interpolate_fluid(sim, px + s * face.tx, py + s * face.ty, sim.particles.p)[0]
+        if fill[0] < 0.5:
+            continue
+        dry = np.nonzero(fill < 0.5)[0]
+        if dry.size == 0:
+            crossing = s_max
+        else:
+            j = dry[0]
+            crossing = s[j - 1] + (fill[j - 1] - 0.5) / (fill[j - 1] - fill[j]) * (s[j] - s[j - 1])
+        if crossing < best[0]:
+            best = (crossing, n)
+    return (np.nan, np.nan) if best[1] == depth else best
+
+
+def test_turnover_scan_is_its_definition_read_line_by_line():
+    """The scan reads each line from the crossing of the line before it; where the water along
+    each line is contiguous from the apex (under the wedge), that is the same point as reading
+    every line from s = 0, bit for bit; and the turnover lies on the face, off its ends, after
+    impact, at (0, 0) while the apex is shallower than the nearest line."""
+    from slamsph.surface import TURNOVER_NEAREST, spray_root_turnover
+
+    case = WedgeEntry(dx=0.006, t_end=0.03).validate()
+    sim = case_simulation(case, steps=0)
+    while sim.t < 0.021:  # V tau = 32 mm: the root below the knuckle (57.7 mm above the apex)
+        sim.step()
+    sim.update_cells()
+    depth = case.depth - case.kinematics(sim)[1]
+    assert depth > 5 * case.dx
+    for face in case.faces_now(sim):
+        got = spray_root_turnover(sim, face, depth=depth)
+        want = _turnover_by_definition(sim, face, depth)
+        assert np.array_equal(got, want, equal_nan=True), (got, want)
+        assert 0.0 < got[0] < face.length and TURNOVER_NEAREST * case.dx <= got[1] < depth
+    assert spray_root_turnover(sim, face, depth=TURNOVER_NEAREST * case.dx) == (0.0, 0.0)

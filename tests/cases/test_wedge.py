@@ -16,8 +16,9 @@ from slamsph.theory import similarity
 COLUMNS = {  # a full run measures both faces (appended after the right face's columns)
     "probes.csv": ["t", "tau", "p_s0.02", "p_s0.09", "p_left_s0.02", "p_left_s0.09"],
     "force.csv": ["t", "tau", "Fz", "Fz_pressure", "Cs", "Fx", "Mz", "Fx_pressure", "Mz_pressure"],
-    "wetted.csv": ["t", "tau", "s_root", "x_root", "z_root", "z_root_over_Vtau", "s_root_left",
-                   "z_root_left", "separated_right", "separated_left"],
+    "wetted.csv": ["t", "tau", "s_root", "x_root", "z_root", "z_root_over_Vtau", "s_turnover", "n_turnover",
+                   "z_turnover", "z_turnover_over_Vtau", "s_root_left", "z_root_left", "separated_right",
+                   "separated_left", "s_turnover_left", "z_turnover_left"],
 }
 
 

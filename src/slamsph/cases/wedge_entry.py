@@ -21,10 +21,16 @@ Measurements (files in the run folder):
                 (N m/m, counter-clockwise) about the centre of gravity ``cog``, and
                 Fx_pressure, Mz_pressure from the integrated face pressure
   wetted.csv    t, tau, s_root (m along the right face), x_root, z_root (m above the apex),
-                z_root / (V tau)  (spray root: see ``slamsph.surface``); in a full run also
-                s_root_left, z_root_left, and separated_right, separated_left: 1 where, once the
-                apex is a spacing deep (NaN before), the face is dry next to the apex (the flow has separated from the apex
-                and the face runs dry: its probes and distribution read NaN there), else 0
+                z_root / (V tau): the root by thickness, where the water on the face is first
+                thinner than root_thickness (a point in the jet); s_turnover, n_turnover,
+                z_turnover, z_turnover / (V tau): the spray root as the similarity solution
+                defines it, the turnover point of the free surface (its foot on the face, and
+                its distance from the face; NaN while the scan finds none; see
+                ``slamsph.surface``); in a full run also s_root_left, z_root_left, and
+                separated_right, separated_left: 1 where, once the apex is a spacing deep (NaN
+                before), the face is dry next to the apex (the flow has separated from the apex
+                and the face runs dry: its probes and distribution read NaN there), else 0, and
+                s_turnover_left, z_turnover_left
   pressure_distribution_t<time>.csv   s, z, p, cp, z_over_Vtau (mean of both faces in a full
                 run), p_right, p_left; in a full run also z_right, z_left (m above the apex,
                 which differ with heel), cp_right, cp_left and s_over_Vtau

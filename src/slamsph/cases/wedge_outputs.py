@@ -15,7 +15,7 @@ import numpy as np
 from ..io.files import CsvLog
 from .entry import probe_columns
 from ..surface import (body_force_now, body_moment_now, face_side, free_surface, integrate_face_force,
-                       integrate_face_moment, spray_root, surface_pressure, wetted)
+                       integrate_face_moment, spray_root, spray_root_turnover, surface_pressure, wetted)
 
 #: the face counts as wet next to the apex when the water touches it within this arc length
 #: of the apex (in dx; ``surface.wetted`` at s = dx/2 looks from 0 to 3.5 dx)
@@ -89,8 +89,10 @@ class WettedLength:
     whether each face is wet next to the apex after impact (``separated_*``: 1 where the flow
     has separated from the apex and the face runs dry)."""
 
-    columns = ["s_root", "x_root", "z_root", "z_root_over_Vtau"]
-    columns_3dof = ["s_root_left", "z_root_left", "separated_right", "separated_left"]
+    columns = ["s_root", "x_root", "z_root", "z_root_over_Vtau", "s_turnover", "n_turnover",
+               "z_turnover", "z_turnover_over_Vtau"]
+    columns_3dof = ["s_root_left", "z_root_left", "separated_right", "separated_left",
+                    "s_turnover_left", "z_turnover_left"]
 
     def __init__(self, case):
         self.case = case
@@ -104,12 +106,17 @@ class WettedLength:
         x = s * right.tx
         z = s * _face_angle(right)
         row = [s, x, z, z / pen if pen > 0 else float("nan")]
+        st, nt = spray_root_turnover(sim, right, depth=pen)
+        zt = st * _face_angle(right)
+        row += [st, nt, zt, zt / pen if pen > 0 else float("nan")]
         if c.symmetric:
             return row
         sl = _root(sim, c, left, pen)
         row += [sl, sl * _face_angle(left)]
         for face in (right, left):
             row.append(float("nan") if pen <= sim.dx else float(not apex_wet(sim, face)))
+        stl, _ = spray_root_turnover(sim, left, depth=pen)
+        row += [stl, stl * _face_angle(left)]
         return row
 
 

@@ -213,7 +213,10 @@ def force_wetted_plot(case, run_dir: Path, sim_sol) -> Path | None:
     ax.set_ylabel("Fz (N/m)")
     ax.set_title(f"Vertical force and spray root, {run_title(case)}", fontsize=9)
     ax = axes[1]
-    ax.plot(w["t"], w["z_root"], "k-", lw=1, label="slamsph spray root height z_root")
+    if "z_turnover" in w:
+        ax.plot(w["t"], w["z_turnover"], "k-", lw=1, label="slamsph spray root: turnover point of the free surface")
+    ax.plot(w["t"], w["z_root"], "-", color="0.55", lw=0.8,
+            label=f"slamsph root by thickness (water thinner than {case.root_thick * 1000:g} mm)")
     _, vtau_w = _quasi_steady_scale(case, run_dir, w["t"])
     ax.plot(w["t"], _until(w["t"], 0.5 * math.pi * vtau_w, knuckle["Wagner"]), "b--", lw=1,
             label="Wagner z_root = (pi/2) V tau" + (" (V tau = penetration)" if _free(case) else ""))

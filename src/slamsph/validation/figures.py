@@ -92,8 +92,12 @@ def _fig_wedge_force(fig_dir, beta, case, run_dir, th, tau_window):
     ax.legend(fontsize=7)
     ax.grid(True, alpha=0.3)
     ax = axes[1]
-    ax.plot(wt["tau"] * 1e3, wt["z_root_over_Vtau"], "k-", lw=0.7, label="slamsph z_root/(V tau)")
-    ax.axhline(th["zeta_spray_root"], color="r", ls="--", label="similarity solution")
+    if "z_turnover_over_Vtau" in wt:
+        ax.plot(wt["tau"] * 1e3, wt["z_turnover_over_Vtau"], "k-", lw=0.9,
+                label="slamsph spray root: turnover point of the free surface")
+    ax.plot(wt["tau"] * 1e3, wt["z_root_over_Vtau"], "-", color="0.55", lw=0.7,
+            label=f"slamsph root by thickness (water thinner than {case.root_thick * 1000:g} mm)")
+    ax.axhline(th["zeta_spray_root"], color="r", ls="--", label="similarity solution (turnover point)")
     ax.axhline(0.5 * math.pi, color="b", ls=":", label="Wagner pi/2")
     for t in tau_window:
         ax.axvline(t * 1e3, color="gray", lw=0.5)

@@ -28,7 +28,8 @@ LADDER_METRICS = [
     ("probe_s0.02.peak_cp_raw", "2 cm probe raw peak cp", "num"),
     ("probe_s0.02.peak_raw_rel_error", "2 cm probe raw peak error", "pct"),
     ("probe_s0.02.noise_over_cpmax", "2 cm probe noise / cp_max", "pct"),
-    ("wetted_rel_error", "spray root error", "pct"),
+    ("wetted_rel_error", "spray root error (turnover point)", "pct"),
+    ("wetted_rel_error_thickness", "root by thickness, error", "pct"),
     ("cs_after_4ms_rel_error", "force coeff. error (tau >= 4 ms)", "pct"),
     ("particle_steps_per_second", "M particle-steps/s (as run)", "rate"),
 ]
@@ -64,7 +65,8 @@ def pressure_targets(angles) -> list[Target]:
             Target(f"{p}.probe_s0.02.peak_raw_rel_error", 0.10, f"{beta:g} deg: 2 cm probe raw peak within 10% of cp_max"),
             Target(f"{p}.probe_s0.02.noise_over_cpmax", 0.05,
                    f"{beta:g} deg: 2 cm probe noise (std about its 1 ms moving average) <= 5% of cp_max"),
-            Target(f"{p}.wetted_rel_error", 0.05, f"{beta:g} deg: spray root within 5% (mean of z_root/(V tau))"),
+            Target(f"{p}.wetted_rel_error", 0.05, f"{beta:g} deg: spray root within 5% (the free surface's turnover point, as the "
+                   "theory defines it; mean of z/(V tau) over the comparison span)"),
             Target(f"{p}.cs_after_4ms_rel_error", 0.03, f"{beta:g} deg: force coefficient within 3% (tau >= 4 ms)"),
         ]
     return out

@@ -81,7 +81,8 @@ ZETA_GRID = np.linspace(0.0, 2.5, 501)
 #: the metrics of a resolution study (their observed orders): magnitudes, single snapshots
 RESOLUTION_METRICS = ["cp_max_rel_error_abs_mean", "zeta_at_cp_max_err_over_root_abs_mean",
                       "rms_cp_error_over_cpmax_mean", "cs_rel_error", "cs_pressure_rel_error",
-                      "wetted_rel_error", "probe_s0.02.peak_raw_rel_error", "probe_s0.02.noise_over_cpmax"]
+                      "wetted_rel_error", "wetted_rel_error_thickness", "probe_s0.02.peak_raw_rel_error",
+                      "probe_s0.02.noise_over_cpmax"]
 #: the slamming coefficient is also fitted from this tau on (s; issue 19's "after 4 ms")
 FORCE_AFTER_S = 4e-3
 #: the bulk of the wetted face ends at this multiple of the theory's spray root (see above): 1.1 x
@@ -278,13 +279,27 @@ def force_metrics(case, run_dir, th: dict, tau_lo: float, tau_hi: float) -> dict
 
 
 def wetted_metrics(case, run_dir, th: dict, tau_lo: float, tau_hi: float) -> dict:
+    """The spray root over the comparison span (wetted.csv): the turnover point of the free
+    surface, as the similarity solution defines its spray root (z_turnover_over_Vtau, mean of
+    the samples where the scan found one), against the theory's and Wagner's pi/2; and the
+    thickness rule's root (z_root_over_Vtau: the first point up the face where the water is
+    thinner than root_thickness, a point in the jet) against the theory's. A run written
+    before wetted.csv had the turnover has no turnover figures."""
     d = read_csv(Path(run_dir) / "wetted.csv")
-    sel = (d["tau"] >= tau_lo) & (d["tau"] <= tau_hi) & np.isfinite(d["z_root_over_Vtau"])
-    if not sel.any():
-        return {"zeta_root": None, "wetted_rel_error": None, "wetted_rel_error_wagner": None}
-    z = float(np.mean(d["z_root_over_Vtau"][sel]))
-    return {"zeta_root": z, "wetted_rel_error": z / th["zeta_spray_root"] - 1.0,
-            "wetted_rel_error_wagner": z / (0.5 * math.pi) - 1.0}
+    span = (d["tau"] >= tau_lo) & (d["tau"] <= tau_hi)
+    out = {"zeta_root": None, "wetted_rel_error": None, "wetted_rel_error_wagner": None,
+           "zeta_root_thickness": None, "wetted_rel_error_thickness": None}
+    if "z_turnover_over_Vtau" in d:
+        sel = span & np.isfinite(d["z_turnover_over_Vtau"])
+        if sel.any():
+            z = float(np.mean(d["z_turnover_over_Vtau"][sel]))
+            out.update(zeta_root=z, wetted_rel_error=z / th["zeta_spray_root"] - 1.0,
+                       wetted_rel_error_wagner=z / (0.5 * math.pi) - 1.0)
+    sel = span & np.isfinite(d["z_root_over_Vtau"])
+    if sel.any():
+        z = float(np.mean(d["z_root_over_Vtau"][sel]))
+        out.update(zeta_root_thickness=z, wetted_rel_error_thickness=z / th["zeta_spray_root"] - 1.0)
+    return out
 
 
 #: per-snapshot profile metrics summarised over the snapshots (mean and worst)

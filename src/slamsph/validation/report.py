@@ -344,10 +344,14 @@ def build_doc(plan, records, flat, theories, figures, target_rows, meta, *, pres
                   theories[beta]["force_coefficient"], _pct(flat.get(f"{p}.cs_rel_error"))],
                  ["Cs from the integrated face pressure", flat.get(f"{p}.cs_pressure"),
                   theories[beta]["force_coefficient"], _pct(flat.get(f"{p}.cs_pressure_rel_error"))],
-                 ["wetted length z_root/(V tau), mean over the span", flat.get(f"{p}.zeta_root"),
-                  theories[beta]["zeta_spray_root"], _pct(flat.get(f"{p}.wetted_rel_error"))],
+                 ["spray root z/(V tau) (turnover point of the free surface), mean over the span",
+                  flat.get(f"{p}.zeta_root"), theories[beta]["zeta_spray_root"],
+                  _pct(flat.get(f"{p}.wetted_rel_error"))],
                  ["  same against Wagner pi/2", flat.get(f"{p}.zeta_root"), 0.5 * math.pi,
-                  _pct(flat.get(f"{p}.wetted_rel_error_wagner"))]]
+                  _pct(flat.get(f"{p}.wetted_rel_error_wagner"))],
+                 ["  root by thickness (the first point up the face where the water is thinner than "
+                  "root_thickness)", flat.get(f"{p}.zeta_root_thickness"), theories[beta]["zeta_spray_root"],
+                  _pct(flat.get(f"{p}.wetted_rel_error_thickness"))]]
         if flat.get(f"{p}.zeta_at_cp_max_rel_error") is not None:
             extra.append(["zeta at cp_max, relative error (worst time)", "", theories[beta]["zeta_at_cp_max"],
                           _pct(flat.get(f"{p}.zeta_at_cp_max_rel_error"))])

@@ -1,0 +1,127 @@
+"""CPU backend, the scans of the measurements along lines through the fluid (one thread each:
+a few hundred points a step, fewer than a parallel region pays for, issue 23): the first thin
+column of a face (the spray root by thickness), the turnover point of the free surface next to
+a face (the spray root of the similarity solution) and a gauge's water height. Each point is the
+fluid's kernel fill fraction sum_j V_j W (``cpu_cells._interpolation_point``), read only until
+the scan has its answer.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+
+from numba import njit
+
+from .cpu_cells import _interpolation_point
+from .jit_cache import cached
+
+
+@lru_cache(maxsize=None)
+def make_thin_scan(w_fn, support):
+    """The first thin column of a face: for columns k = 0, 1, ... (face points (bx[k], by[k])
+    with the unit outward normal (nx, ny)), the fluid thickness along the normal is the first
+    depth d = i * step (i < n_depths) where the fill fraction sum_j V_j W (FLUID j, as
+    ``make_interpolation_loop``) at the point + (offset + d) n falls below 1/2, n_depths * step
+    where it never does; returns the first k whose thickness is below ``thin``, -1 if none. Each
+    column stops at its first dry depth or at the depth ``thin`` (below it all wet: not thin),
+    and the scan at the first thin column (``surface.spray_root``; one thread: a few hundred
+    points a step, issue 23). The unused second sum is of the masses (f = m)."""
+    point = _interpolation_point(w_fn, support)
+
+    @njit
+    def scan(bx, by, nx, ny, offset, step, n_depths, thin, x, y, m, rho, kind, cell_start,
+             order, grid_x0, grid_y0, inv_cell, ncx, ncy, h):
+        support2 = (support * h) ** 2
+        for k in range(bx.shape[0]):
+            thickness = n_depths * step
+            for i in range(n_depths):
+                depth = i * step
+                if depth >= thin:
+                    break  # wet up to here: the thickness is at least ``thin``, not thin
+                fill, _ = point(bx[k] + (offset + depth) * nx, by[k] + (offset + depth) * ny, x, y,
+                                m, m, rho, kind, cell_start, order, grid_x0, grid_y0, inv_cell,
+                                ncx, ncy, h, support2)
+                if fill < 0.5:
+                    thickness = depth
+                    break
+            if thickness < thin:
+                return k
+        return -1
+
+    return cached(scan)
+
+
+@lru_cache(maxsize=None)
+def make_height_scan(w_fn, support):
+    """Water height of a gauge at x = xg: going up the heights ``ys``, the fill fraction sum_j
+    V_j W (FLUID j, as ``make_interpolation_loop``) first reaches ``threshold`` at k0 and falls
+    below it again at k > k0; the height is y(k-1) + (f(k-1) - threshold) / (f(k-1) - f(k))
+    (y(k) - y(k-1)) above ``floor``, ys[-1] - floor if it never falls, 0 if it never reaches
+    (``probes.water_height`` of the whole column, which this equals). The scan stops at the
+    surface, not at the top of the tank (issue 23; one thread)."""
+    point = _interpolation_point(w_fn, support)
+
+    @njit
+    def scan(xg, ys, floor, threshold, x, y, m, rho, kind, cell_start, order, grid_x0, grid_y0,
+             inv_cell, ncx, ncy, h):
+        support2 = (support * h) ** 2
+        filled = False
+        f_prev = 0.0
+        for k in range(ys.shape[0]):
+            f, _ = point(xg, ys[k], x, y, m, m, rho, kind, cell_start, order, grid_x0, grid_y0,
+                         inv_cell, ncx, ncy, h, support2)
+            if not filled:
+                filled = f >= threshold
+            elif f < threshold:
+                yc = ys[k - 1] + (f_prev - threshold) / (f_prev - f) * (ys[k] - ys[k - 1])
+                return yc - floor
+            f_prev = f
+        return ys[ys.shape[0] - 1] - floor if filled else 0.0
+
+    return cached(scan)
+
+
+@lru_cache(maxsize=None)
+def make_turnover_scan(w_fn, support):
+    """The turnover point of the free surface next to a face: its point nearest to the face's
+    origin measured along the face (``surface.spray_root_turnover``). The face is the line
+    o + s t (o = (ox, oy), unit tangent t = (tx, ty), unit outward normal (nx, ny)); on lines
+    parallel to it at the distances n = n_hi, n_hi - dn, ..., down to n_lo, the surface is the
+    first s, going from s = 0 on the points s_i = min(i ds, s_max), where the fill fraction at
+    o + n (nx, ny) + s t falls below 1/2 (linear between the two points; s_max where it never
+    does). Returns (s_min, n at s_min) over the lines whose point s = 0 is wet, (s_max, -1) if
+    there are none. A line is read only as far as the nearest crossing so far: beyond it, it
+    cannot be nearer (every line is read from s = 0: a line that leaves the water near the
+    face may enter it again further out, where the calm water lies above it)."""
+    point = _interpolation_point(w_fn, support)
+
+    @njit
+    def scan(ox, oy, tx, ty, nx, ny, n_lo, n_hi, dn, ds, s_max, x, y, m, rho, kind, cell_start,
+             order, grid_x0, grid_y0, inv_cell, ncx, ncy, h):
+        support2 = (support * h) ** 2
+        i_max = int(math.ceil(s_max / ds))
+        best_s = s_max
+        best_n = -1.0
+        for k in range(int((n_hi - n_lo) / dn) + 1):
+            n = n_hi - k * dn
+            px = ox + n * nx
+            py = oy + n * ny
+            s_prev = 0.0
+            f_prev = 0.0
+            for i in range(i_max + 1):
+                if i > 0 and s_prev >= best_s:
+                    break  # wet to here: this line's crossing is not nearer
+                s = min(i * ds, s_max)
+                f, _ = point(px + s * tx, py + s * ty, x, y, m, m, rho, kind, cell_start, order,
+                             grid_x0, grid_y0, inv_cell, ncx, ncy, h, support2)
+                if f < 0.5:
+                    if i > 0:  # dry at s = 0: no water on this line
+                        best_s = s_prev + (f_prev - 0.5) / (f_prev - f) * (s - s_prev)
+                        best_n = n
+                    break
+                s_prev = s
+                f_prev = f
+        return best_s, best_n
+
+    return cached(scan)
