@@ -147,9 +147,11 @@ def spray_root_turnover(sim, face: Face, *, depth: float) -> tuple[float, float]
     nearest to the apex measured along the body): (s, n), the arc length from the apex of the
     turnover point's foot on the face and its distance from the face (m). The free surface is
     the fill fraction's 1/2 level (as ``free_surface``), read on lines parallel to the face
-    dx/2 apart, from ``depth`` (the apex's depth below the calm water: the outer surface lies
-    closer) down to ``TURNOVER_NEAREST`` dx, at points dx/2 apart along each (one compiled
-    scan, ``backends.cpu_scans.make_turnover_scan``). (0, 0) while the apex is less than that
+    dx apart, from ``depth`` (the apex's depth below the calm water: the outer surface lies
+    closer) down to ``TURNOVER_NEAREST`` dx, at points 2 dx apart along each, the interval of
+    the crossing halved twice (one compiled scan, ``backends.cpu_scans.make_turnover_scan``;
+    the fill is smooth over the kernel's 2h = 2.6 dx, and near its nearest point the surface
+    runs along the face, so the lines' spacing changes the nearest s by little). (0, 0) while the apex is less than that
     deep; (face length, -1) where the water reaches the end of the face on every line; NaN
     where the nearest point lies on the farthest line: the surface still comes nearer further
     out, and the scan has found no turnover (the early entry at a coarse dx: at dx = 5 mm on
@@ -161,7 +163,7 @@ def spray_root_turnover(sim, face: Face, *, depth: float) -> tuple[float, float]
     kern = sim.scheme.kernel
     p, g, c = sim.particles, sim.grid, sim.cells
     s, n = make_turnover_scan(kern.w, kern.support)(
-        face.x0, face.y0, face.tx, face.ty, face.nx, face.ny, n_lo, depth, 0.5 * dx, 0.5 * dx,
+        face.x0, face.y0, face.tx, face.ty, face.nx, face.ny, n_lo, depth, dx, 2.0 * dx, 2,
         face.length, p.x, p.y, p.m, p.rho, p.kind, c.cell_start, c.order, g.xmin, g.ymin,
         1.0 / g.cell_size, g.ncx, g.ncy, sim.h)
     if n == depth:

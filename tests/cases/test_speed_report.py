@@ -128,28 +128,39 @@ def test_the_spray_root_is_zero_before_impact():
 
 def _turnover_by_definition(sim, face, depth):
     """The turnover point read line by line from s = 0 (``surface.spray_root_turnover``'s
-    definition): the first crossing of the fill fraction's 1/2 level on each line parallel to
-    the face, the nearest over the lines; NaN where that is the farthest line."""
+    definition): on each line parallel to the face (dx apart), the first crossing of the fill
+    fraction's 1/2 level on points 2 dx apart, the interval of the crossing halved twice (the
+    fill at its middle), linear on what is left; the nearest over the lines; NaN where that is
+    the farthest line."""
     from slamsph.surface import TURNOVER_NEAREST
 
     dx = sim.dx
-    ds = dn = 0.5 * dx
+    ds, dn = 2 * dx, dx
     n_lo, s_max = TURNOVER_NEAREST * dx, face.length
     i_max = int(np.ceil(s_max / ds))
+
+    def fill(px, py, s):
+        return interpolate_fluid(sim, px + s * face.tx, py + s * face.ty, sim.particles.p)[0]
+
     best = (s_max, -1.0)
     for k in range(int((depth - n_lo) / dn) + 1):
         n = depth - k * dn
         px, py = face.x0 + n * face.nx, face.y0 + n * face.ny
         s = np.minimum(np.arange(i_max + 1) * ds, s_max)
-        fill = interpolate_fluid(sim, px + s * face.tx, py + s * face.ty, sim.particles.p)[0]
-        if fill[0] < 0.5:
+        f = fill(px, py, s)
+        dry = np.nonzero(f < 0.5)[0]
+        if f[0] < 0.5 or dry.size == 0:
             continue
-        dry = np.nonzero(fill < 0.5)[0]
-        if dry.size == 0:
-            crossing = s_max
-        else:
-            j = dry[0]
-            crossing = s[j - 1] + (fill[j - 1] - 0.5) / (fill[j - 1] - fill[j]) * (s[j] - s[j - 1])
+        j = dry[0]
+        s0, f0, s1, f1 = s[j - 1], f[j - 1], s[j], f[j]
+        for _ in range(2):
+            sm = 0.5 * (s0 + s1)
+            fm = fill(px, py, np.array([sm]))[0]
+            if fm < 0.5:
+                s1, f1 = sm, fm
+            else:
+                s0, f0 = sm, fm
+        crossing = s0 + (f0 - 0.5) / (f0 - f1) * (s1 - s0)
         if crossing < best[0]:
             best = (crossing, n)
     return (np.nan, np.nan) if best[1] == depth else best

@@ -89,16 +89,19 @@ def make_turnover_scan(w_fn, support):
     o + s t (o = (ox, oy), unit tangent t = (tx, ty), unit outward normal (nx, ny)); on lines
     parallel to it at the distances n = n_hi, n_hi - dn, ..., down to n_lo, the surface is the
     first s, going from s = 0 on the points s_i = min(i ds, s_max), where the fill fraction at
-    o + n (nx, ny) + s t falls below 1/2 (linear between the two points; s_max where it never
-    does). Returns (s_min, n at s_min) over the lines whose point s = 0 is wet, (s_max, -1) if
-    there are none. A line is read only as far as the nearest crossing so far: beyond it, it
-    cannot be nearer (every line is read from s = 0: a line that leaves the water near the
-    face may enter it again further out, where the calm water lies above it)."""
+    o + n (nx, ny) + s t falls below 1/2: the interval between the last wet point and the first
+    dry one is halved ``refine`` times (the fill read at its middle, the half that holds the
+    crossing kept), and the crossing is linear on what is left (s_max where the line never
+    dries; a dry gap shorter than ds along a line may go unseen). Returns (s_min, n at s_min) over the lines whose
+    point s = 0 is wet, (s_max, -1) if there are none. A line is read only as far as the
+    nearest crossing so far: beyond it, it cannot be nearer (every line is read from s = 0: a
+    line that leaves the water near the face may enter it again further out, where the calm
+    water lies above it)."""
     point = _interpolation_point(w_fn, support)
 
     @njit
-    def scan(ox, oy, tx, ty, nx, ny, n_lo, n_hi, dn, ds, s_max, x, y, m, rho, kind, cell_start,
-             order, grid_x0, grid_y0, inv_cell, ncx, ncy, h):
+    def scan(ox, oy, tx, ty, nx, ny, n_lo, n_hi, dn, ds, refine, s_max, x, y, m, rho, kind,
+             cell_start, order, grid_x0, grid_y0, inv_cell, ncx, ncy, h):
         support2 = (support * h) ** 2
         i_max = int(math.ceil(s_max / ds))
         best_s = s_max
@@ -116,9 +119,20 @@ def make_turnover_scan(w_fn, support):
                 f, _ = point(px + s * tx, py + s * ty, x, y, m, m, rho, kind, cell_start, order,
                              grid_x0, grid_y0, inv_cell, ncx, ncy, h, support2)
                 if f < 0.5:
-                    if i > 0:  # dry at s = 0: no water on this line
-                        best_s = s_prev + (f_prev - 0.5) / (f_prev - f) * (s - s_prev)
-                        best_n = n
+                    if i > 0:  # (dry at s = 0: no water on this line)
+                        for _ in range(refine):  # halve the interval that holds the crossing
+                            sm = 0.5 * (s_prev + s)
+                            fm, _ = point(px + sm * tx, py + sm * ty, x, y, m, m, rho, kind,
+                                          cell_start, order, grid_x0, grid_y0, inv_cell, ncx, ncy,
+                                          h, support2)
+                            if fm < 0.5:
+                                s, f = sm, fm
+                            else:
+                                s_prev, f_prev = sm, fm
+                        crossing = s_prev + (f_prev - 0.5) / (f_prev - f) * (s - s_prev)
+                        if crossing < best_s:
+                            best_s = crossing
+                            best_n = n
                     break
                 s_prev = s
                 f_prev = f
