@@ -147,23 +147,28 @@ def spray_root_turnover(sim, face: Face, *, depth: float) -> tuple[float, float]
     nearest to the apex measured along the body): (s, n), the arc length from the apex of the
     turnover point's foot on the face and its distance from the face (m). The free surface is
     the fill fraction's 1/2 level (as ``free_surface``), read on lines parallel to the face
-    dx apart, from ``depth`` (the apex's depth below the calm water: the outer surface lies
+    dx/2 apart, from ``depth`` (the apex's depth below the calm water: the outer surface lies
     closer) down to ``TURNOVER_NEAREST`` dx, at points 2 dx apart along each, the interval of
-    the crossing halved twice (one compiled scan, ``backends.cpu_scans.make_turnover_scan``;
-    the fill is smooth over the kernel's 2h = 2.6 dx, and near its nearest point the surface
-    runs along the face, so the lines' spacing changes the nearest s by little). (0, 0) while the apex is less than that
-    deep; (face length, -1) where the water reaches the end of the face on every line; NaN
+    the crossing halved twice (one compiled scan, ``backends.cpu_scans.make_turnover_scan``).
+    Measured on 14 particle frames of the 30 deg half wedge at dx = 1.6 mm (issue 19,
+    ``benchmarks/turnover_resolution.py``, results/turnover_resolution_s27.txt): within 0.2%
+    of the root read on lines and points dx/4 apart, except on one frame (V tau = 10 dx) where
+    the finer points find, on one line, a dry gap shorter than 2 dx with water beyond it, 9%
+    of the root nearer the apex (a gap narrower than the kernel is not taken for the surface);
+    lines dx apart read up to 0.4% higher. (0, 0) while the apex is above the calm water, NaN
+    while it is less than ``TURNOVER_NEAREST`` dx deep; (face length, -1) where the water reaches the end of the face on every line; NaN
     where the nearest point lies on the farthest line: the surface still comes nearer further
-    out, and the scan has found no turnover (the early entry at a coarse dx: at dx = 5 mm on
-    the 30 deg wedge until V tau ~ 6 dx)."""
+    out, and the scan has found no turnover (early in the entry, at a coarse dx)."""
     dx = sim.dx
     n_lo = TURNOVER_NEAREST * dx
+    if depth <= 0.0:
+        return 0.0, 0.0  # the apex above the calm water: nothing wetted yet
     if depth <= n_lo:
-        return 0.0, 0.0
+        return math.nan, math.nan  # no line fits between the face and the apex's depth
     kern = sim.scheme.kernel
     p, g, c = sim.particles, sim.grid, sim.cells
     s, n = make_turnover_scan(kern.w, kern.support)(
-        face.x0, face.y0, face.tx, face.ty, face.nx, face.ny, n_lo, depth, dx, 2.0 * dx, 2,
+        face.x0, face.y0, face.tx, face.ty, face.nx, face.ny, n_lo, depth, 0.5 * dx, 2.0 * dx, 2,
         face.length, p.x, p.y, p.m, p.rho, p.kind, c.cell_start, c.order, g.xmin, g.ymin,
         1.0 / g.cell_size, g.ncx, g.ncy, sim.h)
     if n == depth:

@@ -128,14 +128,14 @@ def test_the_spray_root_is_zero_before_impact():
 
 def _turnover_by_definition(sim, face, depth):
     """The turnover point read line by line from s = 0 (``surface.spray_root_turnover``'s
-    definition): on each line parallel to the face (dx apart), the first crossing of the fill
+    definition): on each line parallel to the face (dx/2 apart), the first crossing of the fill
     fraction's 1/2 level on points 2 dx apart, the interval of the crossing halved twice (the
     fill at its middle), linear on what is left; the nearest over the lines; NaN where that is
     the farthest line."""
     from slamsph.surface import TURNOVER_NEAREST
 
     dx = sim.dx
-    ds, dn = 2 * dx, dx
+    ds, dn = 2 * dx, 0.5 * dx
     n_lo, s_max = TURNOVER_NEAREST * dx, face.length
     i_max = int(np.ceil(s_max / ds))
 
@@ -167,10 +167,10 @@ def _turnover_by_definition(sim, face, depth):
 
 
 def test_turnover_scan_is_its_definition_read_line_by_line():
-    """The scan reads each line from the crossing of the line before it; where the water along
-    each line is contiguous from the apex (under the wedge), that is the same point as reading
-    every line from s = 0, bit for bit; and the turnover lies on the face, off its ends, after
-    impact, at (0, 0) while the apex is shallower than the nearest line."""
+    """The scan reads its lines in another order and stops each at the nearest crossing found
+    so far; that is the same point as reading every line from s = 0 to its first crossing, bit
+    for bit; the turnover lies on the face, off its ends, after impact; (0, 0) before impact,
+    NaN while the apex is shallower than the nearest line."""
     from slamsph.surface import TURNOVER_NEAREST, spray_root_turnover
 
     case = WedgeEntry(dx=0.006, t_end=0.03).validate()
@@ -185,4 +185,5 @@ def test_turnover_scan_is_its_definition_read_line_by_line():
         want = _turnover_by_definition(sim, face, depth)
         assert np.array_equal(got, want, equal_nan=True), (got, want)
         assert 0.0 < got[0] < face.length and TURNOVER_NEAREST * case.dx <= got[1] < depth
-    assert spray_root_turnover(sim, face, depth=TURNOVER_NEAREST * case.dx) == (0.0, 0.0)
+    assert spray_root_turnover(sim, face, depth=0.0) == (0.0, 0.0)  # before impact
+    assert np.isnan(spray_root_turnover(sim, face, depth=TURNOVER_NEAREST * case.dx)).all()  # no line fits

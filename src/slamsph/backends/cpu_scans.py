@@ -82,6 +82,12 @@ def make_height_scan(w_fn, support):
     return cached(scan)
 
 
+#: where the turnover scan reads its first line, as a fraction of the way from its farthest
+#: line to its nearest (the similarity solution's turnover lies 0.2-0.35 V tau from the face,
+#: SPH's 0.2-0.45, with the farthest line at about V tau); only the scan's speed depends on it
+TURNOVER_FIRST_LINE = 0.7
+
+
 @lru_cache(maxsize=None)
 def make_turnover_scan(w_fn, support):
     """The turnover point of the free surface next to a face: its point nearest to the face's
@@ -96,8 +102,11 @@ def make_turnover_scan(w_fn, support):
     point s = 0 is wet, (s_max, -1) if there are none. A line is read only as far as the
     nearest crossing so far: beyond it, it cannot be nearer (every line is read from s = 0: a
     line that leaves the water near the face may enter it again further out, where the calm
-    water lies above it)."""
+    water lies above it). The first line read is the one ``TURNOVER_FIRST_LINE`` of the way
+    from n_hi to n_lo, near where the turnover lies, so that the other lines stop early; the
+    order does not change the answer."""
     point = _interpolation_point(w_fn, support)
+    FIRST_LINE = TURNOVER_FIRST_LINE
 
     @njit
     def scan(ox, oy, tx, ty, nx, ny, n_lo, n_hi, dn, ds, refine, s_max, x, y, m, rho, kind,
@@ -106,7 +115,10 @@ def make_turnover_scan(w_fn, support):
         i_max = int(math.ceil(s_max / ds))
         best_s = s_max
         best_n = -1.0
-        for k in range(int((n_hi - n_lo) / dn) + 1):
+        n_lines = int((n_hi - n_lo) / dn) + 1
+        k_first = int(FIRST_LINE * (n_lines - 1))
+        for kk in range(n_lines):
+            k = k_first if kk == 0 else (kk - 1 if kk <= k_first else kk)
             n = n_hi - k * dn
             px = ox + n * nx
             py = oy + n * ny
