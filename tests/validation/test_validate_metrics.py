@@ -273,9 +273,11 @@ def _fake_wedge_run(run, th, *, dx, times, scale):
     with CsvLog(run / "force.csv", ["t", "tau", "Fz", "Fz_pressure", "Cs"]) as log:
         for tau in taus:
             log.write([tau + 0.005, tau, 1.0, 1.0, th["force_coefficient"]])
-    with CsvLog(run / "wetted.csv", ["t", "tau", "s_root", "x_root", "z_root", "z_root_over_Vtau"]) as log:
+    with CsvLog(run / "wetted.csv", ["t", "tau", "s_root", "x_root", "z_root", "z_root_over_Vtau", "s_turnover",
+                                     "n_turnover", "z_turnover", "z_turnover_over_Vtau"]) as log:
         for tau in taus:
-            log.write([tau + 0.005, tau, 0.0, 0.0, 0.0, th["zeta_spray_root"]])
+            log.write([tau + 0.005, tau, 0.0, 0.0, 0.0, 1.1 * th["zeta_spray_root"], 0.0, 0.0, 0.0,
+                       th["zeta_spray_root"]])
 
 
 def test_snapshot_errors_by_penetration_and_their_figure(tmp_path, th30):
@@ -303,6 +305,8 @@ def test_snapshot_errors_by_penetration_and_their_figure(tmp_path, th30):
                            runs={k: SimpleNamespace(case=case) for k in runs})
     records = {k: {"run_dir": str(v)} for k, v in runs.items()}
     (tmp_path / "fig").mkdir()
+    w = M.wetted_metrics(case, runs["a"], th30, 0.004, 0.02)  # the turnover is the spray root
+    assert abs(w["wetted_rel_error"]) < 1e-12 and w["wetted_rel_error_thickness"] == pytest.approx(0.1)
     out = fig_penetration_scaling(tmp_path / "fig", plan, records, {30.0: th30}, 30.0)
     assert out is not None and (tmp_path / "fig" / "penetration_wedge30.png").stat().st_size > 10_000
     assert fig_penetration_scaling(tmp_path / "fig", plan, {}, {30.0: th30}, 30.0) is None  # no runs

@@ -281,15 +281,18 @@ def _draw_run_by_penetration(axes, case, run: Path, th: dict, color: str, label:
     ok = f["tau"] > 0
     ax_f.plot(case.velocity * f["tau"][ok] / case.dx, f["Cs"][ok] / th["force_coefficient"], lw=0.7, color=color)
     ok = w["tau"] > 0
-    ax_r.plot(case.velocity * w["tau"][ok] / case.dx, w["z_root_over_Vtau"][ok] / th["zeta_spray_root"],
-              lw=0.7, color=color)
+    pen = case.velocity * w["tau"][ok] / case.dx
+    if "z_turnover_over_Vtau" in w:
+        ax_r.plot(pen, w["z_turnover_over_Vtau"][ok] / th["zeta_spray_root"], lw=0.9, color=color)
+    ax_r.plot(pen, w["z_root_over_Vtau"][ok] / th["zeta_spray_root"], lw=0.6, ls="--", color=color, alpha=0.6)
 
 
 def fig_penetration_scaling(fig_dir, plan, records, theories, beta):
     """The default scheme at each resolution of its study, over the penetration in particle
     spacings V tau / dx: each pressure snapshot's cp_max error and RMS cp error (single
     snapshots), Cs = Fz/(rho V^3 tau) over the similarity solution's (raw samples of force.csv)
-    and z_root/(V tau) over the theory's (wetted.csv). A constant-speed wedge without gravity
+    and the spray root z/(V tau) over the theory's (wetted.csv: the turnover point where the run
+    has it, and the root by thickness). A constant-speed wedge without gravity
     has no length scale but dx, so where the runs of all resolutions lie on each other a run's
     departure from similarity is a function of V tau / dx alone."""
     import matplotlib.pyplot as plt
@@ -322,6 +325,8 @@ def fig_penetration_scaling(fig_dir, plan, records, theories, beta):
     ax_rms.set_ylabel("RMS cp error / cp_max (%),\neach snapshot")
     ax_f.set_ylabel("Cs / theory's\n(raw samples)")
     ax_r.set_ylabel("spray root z/(V tau)\n/ theory's")
+    ax_r.text(0.99, 0.04, "solid: turnover point of the free surface; dashed: root by thickness (3 dx)",
+              transform=ax_r.transAxes, ha="right", fontsize=7)
     ax_cp.set_ylim(-40, 40)
     ax_rms.set_ylim(0, 30)
     ax_f.set_ylim(0.6, 1.4)
