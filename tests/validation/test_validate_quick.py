@@ -14,7 +14,8 @@ wedge profile metrics are single-snapshot figures (issue 19): "mean" is the sign
 25 snapshots, "worst" the worst one. The seed's scheme (the "wedge30/45" runs) is far noisier at
 7 mm than the default scheme (the ladder's "default" rung), so each has its own bounds. The
 default's figures are of the reaction read-out (issue 19; with the fluid read-out they were
-18 / 17%, -15 / +2%, -29 / -25% and +10 / +15%):
+18 / 17%, -15 / +2%, -29 / -25% and +10 / +15%). The spray root is the turnover point of the
+free surface (session 27; the root by thickness read -34 / -15%):
 
 =============================================  =============  ===============
 metric                                         quick gave     bound
@@ -22,7 +23,7 @@ metric                                         quick gave     bound
 wedge30/45 cs_rel_error (seed scheme)          +12.2 / +5.5%  |x| < 40%
 wedge30/45 rms_cp_error_over_cpmax_mean        46 / 44%       < 100%
 wedge30/45 cp_max_rel_error_mean               +67 / +48%     -50% .. +150%
-wedge30/45 wetted_rel_error                    -34 / -15%     |x| < 50%
+wedge30/45 wetted_rel_error (turnover point)   +29 / +14%     |x| < 50%
 default 30/45 rms_cp_error_over_cpmax_mean     20 / 19%       < 40%
 default 30/45 cp_max_rel_error_mean            -11 / +20%     |x| < 40%
 default 30/45 cp_max_rel_error (worst)         -32 / +55%     |x| < 70%
