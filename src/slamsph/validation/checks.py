@@ -334,6 +334,6 @@ def fig_penetration_scaling(fig_dir, plan, records, theories, beta):
     ax_cp.legend(fontsize=8)
     ax_r.set_xlabel("penetration V tau / dx (particle spacings)")
     ax_cp.set_title(f"wedge {beta:g} deg, default scheme, against the penetration in particle spacings "
-                    f"(dotted: the targets of issue 19)\ncp_max: {th['cp_max_source']}; force, root: "
+                    f"(dotted: the targets of issue 19)\ncp_max: {th['cp_max_source'].split(', via')[0]}; force, root: "
                     "slamsph.theory.similarity", fontsize=8)
     return _save(fig, fig_dir / f"penetration_wedge{beta:g}.png")
