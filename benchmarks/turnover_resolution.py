@@ -22,7 +22,10 @@ from slamsph.io.files import read_csv
 from slamsph.io.vtk import read_frame, read_pvd
 from slamsph.theory import similarity
 
-SETTINGS = ((1.0, 2.0, 2), (0.5, 2.0, 2), (0.5, 0.5, 0), (1.0, 0.5, 0), (0.25, 0.25, 0))  # dn, ds (dx), halvings
+#: dn, ds (in dx), halvings, and whether the two lines dn/2 either side of the nearest are read
+#: too (the first: the scan's; the last: the finest, the reference)
+SETTINGS = ((1.0, 2.0, 2, True), (1.0, 2.0, 2, False), (0.5, 2.0, 2, False), (0.5, 0.5, 0, False),
+            (1.0, 0.5, 0, False), (0.25, 0.25, 0, False))
 
 
 def cubic_w(r, h):
@@ -31,13 +34,22 @@ def cubic_w(r, h):
     return a * np.where(q < 1, 1 - 1.5 * q ** 2 + 0.75 * q ** 3, np.where(q < 2, 0.25 * (2 - q) ** 3, 0.0))
 
 
-def nearest_crossing(fill, depth, n_lo, s_max, dn, ds, halvings):
-    """The turnover scan's definition: on lines n = depth, depth - dn, ... >= n_lo, the first
-    crossing of fill 1/2 from s = 0 on points ds apart, halved ``halvings`` times; the nearest."""
-    best = s_max
+def nearest_crossing(fill, depth, n_lo, s_max, dn, ds, halvings, halves):
+    """The turnover scan's definition: on lines n = depth, depth - dn, ... >= n_lo (and with
+    ``halves`` the two dn/2 either side of the nearest), the first crossing of fill 1/2 from
+    s = 0 on points ds apart, halved ``halvings`` times; the nearest."""
+    lines = [depth - k * dn for k in range(int((depth - n_lo) / dn) + 1)]
+    best, best_n = _nearest_of(fill, lines, s_max, ds, halvings, s_max)
+    if halves and best_n is not None:
+        near = [n for n in (best_n + 0.5 * dn, best_n - 0.5 * dn) if n_lo <= n <= depth]
+        best = min(best, _nearest_of(fill, near, s_max, ds, halvings, best)[0])
+    return best
+
+
+def _nearest_of(fill, lines, s_max, ds, halvings, best):
+    best_n = None
     i_max = int(math.ceil(s_max / ds))
-    for k in range(int((depth - n_lo) / dn) + 1):
-        n = depth - k * dn
+    for n in lines:
         s_prev = f_prev = 0.0
         for i in range(i_max + 1):
             if i > 0 and s_prev >= best:
@@ -50,10 +62,12 @@ def nearest_crossing(fill, depth, n_lo, s_max, dn, ds, halvings):
                         sm = 0.5 * (s_prev + s)
                         fm = fill(sm, n)
                         s, f, s_prev, f_prev = (sm, fm, s_prev, f_prev) if fm < 0.5 else (s, f, sm, fm)
-                    best = min(best, s_prev + (f_prev - 0.5) / (f_prev - f) * (s - s_prev))
+                    c = s_prev + (f_prev - 0.5) / (f_prev - f) * (s - s_prev)
+                    if c < best:
+                        best, best_n = c, n
                 break
             s_prev, f_prev = s, f
-    return best
+    return best, best_n
 
 
 def main(run: str) -> None:
@@ -66,7 +80,7 @@ def main(run: str) -> None:
     face_len = 0.5 * case.breadth / cb
     print(f"# {run}: wedge {case.deadrise:g} deg, dx = {dx * 1000:g} mm; error of the turnover's z/(V tau) against "
           f"the similarity solution's {root:.4g}, per frame, for (dn, ds, halvings) in dx")
-    print("t, V tau/dx, " + ", ".join(f"({a:g}, {c:g}, {k})" for a, c, k in SETTINGS))
+    print("t, V tau/dx, " + ", ".join(f"({a:g}, {c:g}, {k}{', halves' if v else ''})" for a, c, k, v in SETTINGS))
     for t, path in read_pvd(f"{run}/frames.pvd"):
         vtau = case.velocity * (t - case.impact_time())
         if vtau < 6 * dx:
@@ -83,8 +97,8 @@ def main(run: str) -> None:
             j = tree.query_ball_point([qx, qy], 2 * h)
             return float(np.sum(vf[j] * cubic_w(np.hypot(qx - xf[j], qy - yf[j]), h))) if j else 0.0
 
-        errs = [nearest_crossing(fill, case.depth - ya, 1.5 * dx, face_len, a * dx, c * dx, k) * sb / vtau / root - 1
-                for a, c, k in SETTINGS]
+        errs = [nearest_crossing(fill, case.depth - ya, 1.5 * dx, face_len, a * dx, c * dx, k, v) * sb / vtau / root - 1
+                for a, c, k, v in SETTINGS]
         print(f"{t:.4f}, {vtau / dx:.1f}, " + ", ".join(f"{100 * e:+.2f}%" for e in errs), flush=True)
 
 

@@ -147,9 +147,10 @@ def spray_root_turnover(sim, face: Face, *, depth: float) -> tuple[float, float]
     nearest to the apex measured along the body): (s, n), the arc length from the apex of the
     turnover point's foot on the face and its distance from the face (m). The free surface is
     the fill fraction's 1/2 level (as ``free_surface``), read on lines parallel to the face
-    dx/2 apart, from ``depth`` (the apex's depth below the calm water: the outer surface lies
-    closer) down to ``TURNOVER_NEAREST`` dx, at points 2 dx apart along each, the interval of
-    the crossing halved twice (one compiled scan, ``backends.cpu_scans.make_turnover_scan``).
+    dx apart, from ``depth`` (the apex's depth below the calm water: the outer surface lies
+    closer) down to ``TURNOVER_NEAREST`` dx, and on the two dx/2 either side of the nearest of
+    them, at points 2 dx apart along each, the interval of the crossing halved twice (one
+    compiled scan, ``backends.cpu_scans.make_turnover_scan``).
     Measured on 14 particle frames of the 30 deg half wedge at dx = 1.6 mm (issue 19,
     ``benchmarks/turnover_resolution.py``, results/turnover_resolution_s27.txt): within 0.2%
     of the root read on lines and points dx/4 apart, except on one frame (V tau = 10 dx) where
@@ -168,7 +169,7 @@ def spray_root_turnover(sim, face: Face, *, depth: float) -> tuple[float, float]
     kern = sim.scheme.kernel
     p, g, c = sim.particles, sim.grid, sim.cells
     s, n = make_turnover_scan(kern.w, kern.support)(
-        face.x0, face.y0, face.tx, face.ty, face.nx, face.ny, n_lo, depth, 0.5 * dx, 2.0 * dx, 2,
+        face.x0, face.y0, face.tx, face.ty, face.nx, face.ny, n_lo, depth, dx, 2.0 * dx, 2,
         face.length, p.x, p.y, p.m, p.rho, p.kind, c.cell_start, c.order, g.xmin, g.ymin,
         1.0 / g.cell_size, g.ncx, g.ncy, sim.h)
     if n == depth:

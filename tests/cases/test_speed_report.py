@@ -128,29 +128,27 @@ def test_the_spray_root_is_zero_before_impact():
 
 def _turnover_by_definition(sim, face, depth):
     """The turnover point read line by line from s = 0 (``surface.spray_root_turnover``'s
-    definition): on each line parallel to the face (dx/2 apart), the first crossing of the fill
-    fraction's 1/2 level on points 2 dx apart, the interval of the crossing halved twice (the
-    fill at its middle), linear on what is left; the nearest over the lines; NaN where that is
-    the farthest line."""
+    definition): on each line parallel to the face (dx apart, then the two dx/2 either side of
+    the nearest), the first crossing of the fill fraction's 1/2 level on points 2 dx apart, the
+    interval of the crossing halved twice (the fill at its middle), linear on what is left; the
+    nearest over the lines; NaN where that is the farthest line."""
     from slamsph.surface import TURNOVER_NEAREST
 
     dx = sim.dx
-    ds, dn = 2 * dx, 0.5 * dx
+    ds, dn = 2 * dx, dx
     n_lo, s_max = TURNOVER_NEAREST * dx, face.length
     i_max = int(np.ceil(s_max / ds))
 
     def fill(px, py, s):
         return interpolate_fluid(sim, px + s * face.tx, py + s * face.ty, sim.particles.p)[0]
 
-    best = (s_max, -1.0)
-    for k in range(int((depth - n_lo) / dn) + 1):
-        n = depth - k * dn
+    def crossing(n):
         px, py = face.x0 + n * face.nx, face.y0 + n * face.ny
         s = np.minimum(np.arange(i_max + 1) * ds, s_max)
         f = fill(px, py, s)
         dry = np.nonzero(f < 0.5)[0]
         if f[0] < 0.5 or dry.size == 0:
-            continue
+            return s_max
         j = dry[0]
         s0, f0, s1, f1 = s[j - 1], f[j - 1], s[j], f[j]
         for _ in range(2):
@@ -160,9 +158,13 @@ def _turnover_by_definition(sim, face, depth):
                 s1, f1 = sm, fm
             else:
                 s0, f0 = sm, fm
-        crossing = s0 + (f0 - 0.5) / (f0 - f1) * (s1 - s0)
-        if crossing < best[0]:
-            best = (crossing, n)
+        return s0 + (f0 - 0.5) / (f0 - f1) * (s1 - s0)
+
+    lines = [depth - k * dn for k in range(int((depth - n_lo) / dn) + 1)]
+    best = min(((crossing(n), n) for n in lines if crossing(n) < s_max), default=(s_max, -1.0))
+    if best[1] >= 0:
+        halves = [n for n in (best[1] + 0.5 * dn, best[1] - 0.5 * dn) if n_lo <= n <= depth]
+        best = min([best] + [(crossing(n), n) for n in halves if crossing(n) < best[0]])
     return (np.nan, np.nan) if best[1] == depth else best
 
 

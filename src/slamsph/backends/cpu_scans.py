@@ -93,8 +93,8 @@ def make_turnover_scan(w_fn, support):
     """The turnover point of the free surface next to a face: its point nearest to the face's
     origin measured along the face (``surface.spray_root_turnover``). The face is the line
     o + s t (o = (ox, oy), unit tangent t = (tx, ty), unit outward normal (nx, ny)); on lines
-    parallel to it at the distances n = n_hi, n_hi - dn, ..., down to n_lo, the surface is the
-    first s, going from s = 0 on the points s_i = min(i ds, s_max), where the fill fraction at
+    parallel to it at the distances n = n_hi, n_hi - dn, ..., down to n_lo, and then at the two
+    halfway between the nearest of them and its neighbours, the surface is the first s, going from s = 0 on the points s_i = min(i ds, s_max), where the fill fraction at
     o + n (nx, ny) + s t falls below 1/2: the interval between the last wet point and the first
     dry one is halved ``refine`` times (the fill read at its middle, the half that holds the
     crossing kept), and the crossing is linear on what is left (s_max where the line never
@@ -109,45 +109,61 @@ def make_turnover_scan(w_fn, support):
     FIRST_LINE = TURNOVER_FIRST_LINE
 
     @njit
+    def line_crossing(px, py, tx, ty, ds, refine, s_max, best_s, x, y, m, rho, kind, cell_start,
+                      order, grid_x0, grid_y0, inv_cell, ncx, ncy, h, support2):
+        """The first crossing of the line from (px, py) along (tx, ty), or s_max where it is
+        wet to s_max or to beyond ``best_s`` (it cannot be nearer), or at s = 0 dry."""
+        s_prev = 0.0
+        f_prev = 0.0
+        for i in range(int(math.ceil(s_max / ds)) + 1):
+            if i > 0 and s_prev >= best_s:
+                break  # wet to here: this line's crossing is not nearer
+            s = min(i * ds, s_max)
+            f, _ = point(px + s * tx, py + s * ty, x, y, m, m, rho, kind, cell_start, order,
+                         grid_x0, grid_y0, inv_cell, ncx, ncy, h, support2)
+            if f < 0.5:
+                if i == 0:
+                    break  # dry at s = 0: no water on this line
+                for _ in range(refine):  # halve the interval that holds the crossing
+                    sm = 0.5 * (s_prev + s)
+                    fm, _ = point(px + sm * tx, py + sm * ty, x, y, m, m, rho, kind, cell_start,
+                                  order, grid_x0, grid_y0, inv_cell, ncx, ncy, h, support2)
+                    if fm < 0.5:
+                        s, f = sm, fm
+                    else:
+                        s_prev, f_prev = sm, fm
+                return s_prev + (f_prev - 0.5) / (f_prev - f) * (s - s_prev)
+            s_prev = s
+            f_prev = f
+        return s_max
+
+    @njit
     def scan(ox, oy, tx, ty, nx, ny, n_lo, n_hi, dn, ds, refine, s_max, x, y, m, rho, kind,
              cell_start, order, grid_x0, grid_y0, inv_cell, ncx, ncy, h):
         support2 = (support * h) ** 2
-        i_max = int(math.ceil(s_max / ds))
         best_s = s_max
         best_n = -1.0
+        n_coarse = -1.0
         n_lines = int((n_hi - n_lo) / dn) + 1
         k_first = int(FIRST_LINE * (n_lines - 1))
-        for kk in range(n_lines):
-            k = k_first if kk == 0 else (kk - 1 if kk <= k_first else kk)
-            n = n_hi - k * dn
-            px = ox + n * nx
-            py = oy + n * ny
-            s_prev = 0.0
-            f_prev = 0.0
-            for i in range(i_max + 1):
-                if i > 0 and s_prev >= best_s:
-                    break  # wet to here: this line's crossing is not nearer
-                s = min(i * ds, s_max)
-                f, _ = point(px + s * tx, py + s * ty, x, y, m, m, rho, kind, cell_start, order,
-                             grid_x0, grid_y0, inv_cell, ncx, ncy, h, support2)
-                if f < 0.5:
-                    if i > 0:  # (dry at s = 0: no water on this line)
-                        for _ in range(refine):  # halve the interval that holds the crossing
-                            sm = 0.5 * (s_prev + s)
-                            fm, _ = point(px + sm * tx, py + sm * ty, x, y, m, m, rho, kind,
-                                          cell_start, order, grid_x0, grid_y0, inv_cell, ncx, ncy,
-                                          h, support2)
-                            if fm < 0.5:
-                                s, f = sm, fm
-                            else:
-                                s_prev, f_prev = sm, fm
-                        crossing = s_prev + (f_prev - 0.5) / (f_prev - f) * (s - s_prev)
-                        if crossing < best_s:
-                            best_s = crossing
-                            best_n = n
+        for kk in range(n_lines + 2):
+            if kk < n_lines:  # the lines dn apart, the one at k_first first
+                k = k_first if kk == 0 else (kk - 1 if kk <= k_first else kk)
+                n = n_hi - k * dn
+            else:  # then the two halfway to the nearest line's neighbours
+                if kk == n_lines:
+                    n_coarse = best_n
+                if n_coarse < 0.0:
                     break
-                s_prev = s
-                f_prev = f
+                n = n_coarse + (0.5 if kk == n_lines else -0.5) * dn
+                if n > n_hi or n < n_lo:
+                    continue
+            c = line_crossing(ox + n * nx, oy + n * ny, tx, ty, ds, refine, s_max, best_s, x, y,
+                              m, rho, kind, cell_start, order, grid_x0, grid_y0, inv_cell, ncx,
+                              ncy, h, support2)
+            if c < best_s:
+                best_s = c
+                best_n = n
         return best_s, best_n
 
     return cached(scan)
