@@ -41,9 +41,8 @@ Spray root (turnover point)
     As the similarity solution defines it (``theory.similarity``): the turnover point of the
     free surface, where the surface turns from the bulk into the jet, normal to the body: its
     point nearest to the apex measured along the body. The surface is the fill fraction's 1/2
-    level, read on lines parallel to the face (``spray_root_turnover``). At 45 deg, dx = 1.6 mm
-    (prototype on particle frames, issue 19) it fell from +3.9% of the theory's at V tau = 22 dx
-    to +1.3% at 39 dx, where the root by thickness (below) stayed 7-12% above.
+    level, read on lines parallel to the face (``spray_root_turnover``). Its error falls with
+    dx (45 deg: +5.2 / +4.0 / +1.1% at 3.2 / 1.6 / 0.8 mm), the thickness rule's did not.
 Root by thickness (wetted length)
     Along the face, at points a distance ``offset`` outside it, the fluid thickness measured
     along the outward normal (the distance to where the fill fraction falls below 1/2). The
@@ -150,16 +149,13 @@ def spray_root_turnover(sim, face: Face, *, depth: float) -> tuple[float, float]
     dx apart, from ``depth`` (the apex's depth below the calm water: the outer surface lies
     closer) down to ``TURNOVER_NEAREST`` dx, and on the two dx/2 either side of the nearest of
     them, at points 2 dx apart along each, the interval of the crossing halved twice (one
-    compiled scan, ``backends.cpu_scans.make_turnover_scan``).
-    Measured on 14 particle frames of the 30 deg half wedge at dx = 1.6 mm (issue 19,
-    ``benchmarks/turnover_resolution.py``, results/turnover_resolution_s27.txt): within 0.2%
-    of the root read on lines and points dx/4 apart, except on one frame (V tau = 10 dx) where
-    the finer points find, on one line, a dry gap shorter than 2 dx with water beyond it, 9%
-    of the root nearer the apex (a gap narrower than the kernel is not taken for the surface);
-    lines dx apart read up to 0.4% higher. (0, 0) while the apex is above the calm water, NaN
-    while it is less than ``TURNOVER_NEAREST`` dx deep; (face length, -1) where the water reaches the end of the face on every line; NaN
-    where the nearest point lies on the farthest line: the surface still comes nearer further
-    out, and the scan has found no turnover (early in the entry, at a coarse dx)."""
+    compiled scan, ``backends.cpu_scans.make_turnover_scan``). On 14 particle frames at
+    dx = 1.6 mm this is within 0.2% of lines and points dx/4 apart, except where those find a
+    dry gap under 2 dx with water beyond it (``benchmarks/turnover_resolution.py``). (0, 0)
+    while the apex is above the calm water; NaN while it is less than ``TURNOVER_NEAREST`` dx
+    deep, or where the nearest point is on the farthest line (the surface still comes nearer
+    further out: no turnover found, early in the entry at a coarse dx); (face length, -1)
+    where the water reaches the end of the face on every line."""
     dx = sim.dx
     n_lo = TURNOVER_NEAREST * dx
     if depth <= 0.0:
