@@ -1,4 +1,4 @@
-"""How the spray root's turnover scan (``slamsph.surface.spray_root_turnover``) depends on its
+"""How the spray root's turnover scan (``slamsph.spray_root.spray_root_turnover``) depends on its
 line spacing dn and point spacing ds: reads the particle frames of a wedge run (a run with
 ``output.frame_dt``, e.g. ``slamsph run wedge --set symmetric=true --dx 0.0016 --set
 output.frame_dt=0.001``) and prints, per frame, the turnover's error against the similarity

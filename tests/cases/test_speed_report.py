@@ -50,7 +50,7 @@ def test_serial_and_threaded_interpolation_agree_bit_for_bit(monkeypatch):
 
 
 def test_face_thickness_is_the_scan_point_by_point():
-    from slamsph.surface import face_thickness
+    from slamsph.spray_root import face_thickness
 
     case, sim = _wet_wedge()
     right, _ = case.faces_now(sim)
@@ -67,7 +67,7 @@ def test_face_thickness_is_the_scan_point_by_point():
 
 
 def test_spray_root_scan_is_the_first_thin_column_of_face_thickness():
-    from slamsph.surface import face_thickness, spray_root
+    from slamsph.spray_root import face_thickness, spray_root
 
     case, sim = _wet_wedge()
     for face in case.faces_now(sim):
@@ -107,7 +107,7 @@ def test_the_spray_root_is_zero_before_impact():
     (the old reading: a root several mm up the face); the wetted length reads 0 until the apex
     reaches the calm water."""
     from slamsph.cases.wedge_outputs import WettedLength
-    from slamsph.surface import spray_root
+    from slamsph.spray_root import spray_root
 
     case = WedgeEntry(dx=0.012, t_end=0.02).validate()
     sim = case_simulation(case, steps=0)
@@ -127,12 +127,12 @@ def test_the_spray_root_is_zero_before_impact():
 
 
 def _turnover_by_definition(sim, face, depth):
-    """The turnover point read line by line from s = 0 (``surface.spray_root_turnover``'s
+    """The turnover point read line by line from s = 0 (``spray_root.spray_root_turnover``'s
     definition): on each line parallel to the face (dx apart, then the two dx/2 either side of
     the nearest), the first crossing of the fill fraction's 1/2 level on points 2 dx apart, the
     interval of the crossing halved twice (the fill at its middle), linear on what is left; the
     nearest over the lines; NaN where that is the farthest line."""
-    from slamsph.surface import TURNOVER_NEAREST
+    from slamsph.spray_root import TURNOVER_NEAREST
 
     dx = sim.dx
     ds, dn = 2 * dx, dx
@@ -161,10 +161,11 @@ def _turnover_by_definition(sim, face, depth):
         return s0 + (f0 - 0.5) / (f0 - f1) * (s1 - s0)
 
     lines = [depth - k * dn for k in range(int((depth - n_lo) / dn) + 1)]
-    best = min(((crossing(n), n) for n in lines if crossing(n) < s_max), default=(s_max, -1.0))
+    read = [(crossing(n), n) for n in lines]
+    best = min((c for c in read if c[0] < s_max), default=(s_max, -1.0))
     if best[1] >= 0:
         halves = [n for n in (best[1] + 0.5 * dn, best[1] - 0.5 * dn) if n_lo <= n <= depth]
-        best = min([best] + [(crossing(n), n) for n in halves if crossing(n) < best[0]])
+        best = min([best] + [c for c in ((crossing(n), n) for n in halves) if c[0] < best[0]])
     return (np.nan, np.nan) if best[1] == depth else best
 
 
@@ -173,7 +174,7 @@ def test_turnover_scan_is_its_definition_read_line_by_line():
     so far; that is the same point as reading every line from s = 0 to its first crossing, bit
     for bit; the turnover lies on the face, off its ends, after impact; (0, 0) before impact,
     NaN while the apex is shallower than the nearest line."""
-    from slamsph.surface import TURNOVER_NEAREST, spray_root_turnover
+    from slamsph.spray_root import TURNOVER_NEAREST, spray_root_turnover
 
     case = WedgeEntry(dx=0.006, t_end=0.03).validate()
     sim = case_simulation(case, steps=0)

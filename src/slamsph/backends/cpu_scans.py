@@ -25,7 +25,7 @@ def make_thin_scan(w_fn, support):
     ``make_interpolation_loop``) at the point + (offset + d) n falls below 1/2, n_depths * step
     where it never does; returns the first k whose thickness is below ``thin``, -1 if none. Each
     column stops at its first dry depth or at the depth ``thin`` (below it all wet: not thin),
-    and the scan at the first thin column (``surface.spray_root``; one thread: a few hundred
+    and the scan at the first thin column (``spray_root.spray_root``; one thread: a few hundred
     points a step, issue 23). The unused second sum is of the masses (f = m)."""
     point = _interpolation_point(w_fn, support)
 
@@ -91,15 +91,16 @@ TURNOVER_FIRST_LINE = 0.7
 @lru_cache(maxsize=None)
 def make_turnover_scan(w_fn, support):
     """The turnover point of the free surface next to a face: its point nearest to the face's
-    origin measured along the face (``surface.spray_root_turnover``). The face is the line
+    origin measured along the face (``spray_root.spray_root_turnover``). The face is the line
     o + s t (o = (ox, oy), unit tangent t = (tx, ty), unit outward normal (nx, ny)); on lines
     parallel to it at the distances n = n_hi, n_hi - dn, ..., down to n_lo, and then at the two
-    halfway between the nearest of them and its neighbours, the surface is the first s, going from s = 0 on the points s_i = min(i ds, s_max), where the fill fraction at
+    halfway between the nearest of them and its neighbours, the surface is the first s, going
+    from s = 0 on the points s_i = min(i ds, s_max), where the fill fraction at
     o + n (nx, ny) + s t falls below 1/2: the interval between the last wet point and the first
     dry one is halved ``refine`` times (the fill read at its middle, the half that holds the
     crossing kept), and the crossing is linear on what is left (s_max where the line never
-    dries; a dry gap shorter than ds along a line may go unseen). Returns (s_min, n at s_min) over the lines whose
-    point s = 0 is wet, (s_max, -1) if there are none. A line is read only as far as the
+    dries; a dry gap shorter than ds along a line may go unseen). Returns (s_min, n at s_min)
+    over the lines whose point s = 0 is wet, (s_max, -1) if there are none. A line is read only as far as the
     nearest crossing so far: beyond it, it cannot be nearer (every line is read from s = 0: a
     line that leaves the water near the face may enter it again further out, where the calm
     water lies above it). The first line read is the one ``TURNOVER_FIRST_LINE`` of the way

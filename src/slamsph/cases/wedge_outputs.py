@@ -14,8 +14,9 @@ import numpy as np
 
 from ..io.files import CsvLog
 from .entry import probe_columns
+from ..spray_root import spray_root, spray_root_turnover
 from ..surface import (body_force_now, body_moment_now, face_side, free_surface, integrate_face_force,
-                       integrate_face_moment, spray_root, spray_root_turnover, surface_pressure, wetted)
+                       integrate_face_moment, surface_pressure, wetted)
 
 #: the face counts as wet next to the apex when the water touches it within this arc length
 #: of the apex (in dx; ``surface.wetted`` at s = dx/2 looks from 0 to 3.5 dx)
@@ -121,7 +122,7 @@ class WettedLength:
 
 
 def _root(sim, case, face, pen: float) -> float:
-    """The face's spray root (``surface.spray_root``); 0 while the apex is above the calm water
+    """The face's spray root (``spray_root.spray_root``); 0 while the apex is above the calm water
     (pen <= 0): the thickness is read from points ``offset`` outside the face, which are in the
     water before the apex is (the quick start read a root 2.5-10 mm up the face in the 1.8 ms
     before impact; the contact rule, reaching 1.5 dx, calls the apex wet 2 ms before impact)."""
