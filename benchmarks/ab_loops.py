@@ -62,7 +62,7 @@ def main() -> None:
     outs = {v: [np.zeros(p.n) for _ in range(11)] for v in ("old", "new")}
     fbm = np.zeros(p.n)  # the body-moment share (the old loop has none): after fby
     calls = {"old": lambda: old_scheme.rates(*base, old_params, *outs["old"]),
-             "new": lambda: sim.scheme.rates(*base[:11], w.grx, w.gry, *base[11:], sim.params,
+             "new": lambda: sim.scheme.rates(*base[:11], w.grx, w.gry, p.nx_ref, p.ny_ref, *base[11:], sim.params,
                                              *outs["new"][:8], fbm, *outs["new"][8:])}
     for call in calls.values():
         call()

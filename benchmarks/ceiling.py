@@ -35,7 +35,8 @@ def main() -> None:
     calls = {
         "bare": lambda: bare(p.x, p.y, p.u, p.v, p.rho, p.p, p.m, nl.start, nl.index, sim.h, *outs),
         "default rates pass": lambda: sim.scheme.rates(
-            p.x, p.y, p.u, p.v, p.rho, w.pr, p.m, p.kind, w.txx, w.txy, w.tyy, w.grx, w.gry, nl.start, nl.index,
+            p.x, p.y, p.u, p.v, p.rho, w.pr, p.m, p.kind, w.txx, w.txy, w.tyy, w.grx, w.gry, p.nx_ref, p.ny_ref,
+            nl.start, nl.index,
             sim.params, *rates_outs),
     }
     for call in calls.values():

@@ -337,6 +337,23 @@ def place_body_particles(x, y, u, v, kind, body, x_ref, y_ref, pose):
             v[i] = pose[b, 5] + w * xr
 
 
+@njit(cache=True)
+def rotate_body_normals(kind, body, nx_ref, ny_ref, pose, wnx, wny):
+    """World wall normals (wnx, wny) of every boundary particle: a BODY particle's nx_ref,
+    ny_ref turned by its body's angle (pose[b, 2:4] = cos, sin theta), a WALL particle's as
+    they are. One thread, like ``place_body_particles``."""
+    for i in range(kind.shape[0]):
+        if kind[i] == BODY:
+            b = body[i]
+            c = pose[b, 2]
+            s = pose[b, 3]
+            wnx[i] = c * nx_ref[i] - s * ny_ref[i]
+            wny[i] = s * nx_ref[i] + c * ny_ref[i]
+        else:
+            wnx[i] = nx_ref[i]
+            wny[i] = ny_ref[i]
+
+
 #: columns of ``BodySet.kinematics`` (read by the adami wall pass, ``backends.cpu_cells``)
 KINEMATICS = ("ax", "ay", "alpha", "omega", "x", "y")
 
@@ -402,6 +419,21 @@ class BodySet:
             if st is not None:
                 b.motion.set_state(st)
         self.place(particles, t)
+
+    def wall_normals(self, particles, scratch: dict) -> tuple[np.ndarray, np.ndarray]:
+        """(wnx, wny): the wall normals of the particles in the world frame now (the bodies'
+        turned by their angles at the last ``place``); the particles' own nx_ref, ny_ref while
+        no body is turned. ``scratch`` (the caller's dict) keeps the arrays between calls."""
+        if not self.bodies or not np.any(self._pose[:, 3]):
+            return particles.nx_ref, particles.ny_ref
+        n = particles.n
+        wn = scratch.get("wall_normals")
+        if wn is None or wn[0].shape[0] != n:
+            wn = (np.empty(n), np.empty(n))
+            scratch["wall_normals"] = wn
+        rotate_body_normals(particles.kind, particles.body, particles.nx_ref, particles.ny_ref,
+                            self._pose, *wn)
+        return wn
 
     def place(self, particles, t: float) -> None:
         if not self.bodies:

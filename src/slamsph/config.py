@@ -17,6 +17,7 @@ PRESSURES = ("standard", "riemann", "tic")
 INTEGRATOR_NAMES = ("predictor-corrector", "symplectic")
 SHIFTINGS = ("none", "fickian", "delta-plus")
 WALLS = ("dynamic", "adami")
+RIEMANN_WALLS = ("pair", "normal")
 WALL_VELOCITIES = ("wall", "free-slip", "no-slip")
 SPS_GRADIENTS = ("current", "lagged")
 BACKENDS = ("cpu", "cuda")
@@ -122,6 +123,11 @@ class SchemeConfig:
                     p_j - p_i instead of p_j + p_i where p_i < 0; ``slamsph.physics.momentum``)
     riemann_eta     coefficient eta of that limiter (dimensionless), >= 0 (Zhang et al.: 3; 0:
                     no dissipation in the momentum equation)
+    riemann_wall    with pressure = 'riemann', the dissipation between fluid and boundary
+                    particles: 'normal' (Zhang et al. 2017's wall form: the Riemann problem
+                    along the wall normal, with the wall state mirrored; no drag on flow along
+                    the wall) or 'pair' (a boundary neighbour treated as fluid, along the pair
+                    line); ``slamsph.physics.riemann``
     cfl             Courant number of the variable time step (Monaghan & Kos 1999), in (0, 1]
     resort_every    steps between reorderings of the particle arrays by cell (integer >= 1), on
                     the CUDA backend; on the CPU they are reordered at every build of the
@@ -173,6 +179,7 @@ class SchemeConfig:
     delta: float = 0.1
     pressure: str = "riemann"
     riemann_eta: float = 3.0
+    riemann_wall: str = "pair"
     cfl: float = 0.2
     resort_every: int = 10
     neighbour_skin: float = 0.25
@@ -217,6 +224,7 @@ class SchemeConfig:
         _check_choice("scheme.diffusion", self.diffusion, DIFFUSIONS)
         _check_choice("scheme.pressure", self.pressure, PRESSURES)
         _check_positive("scheme.riemann_eta", self.riemann_eta, allow_zero=True)
+        _check_choice("scheme.riemann_wall", self.riemann_wall, RIEMANN_WALLS)
         _check_choice("scheme.sps_gradient", self.sps_gradient, SPS_GRADIENTS)
         _check_choice("scheme.backend", self.backend, BACKENDS)
         _check_choice("scheme.integrator", self.integrator, INTEGRATOR_NAMES)

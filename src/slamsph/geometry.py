@@ -1,4 +1,4 @@
-"""Particle lattices for fluid blocks and tank walls."""
+"""Particle lattices for fluid blocks and tank walls, and the wall normals of boundary lattices."""
 
 from __future__ import annotations
 
@@ -10,15 +10,46 @@ import numpy as np
 
 @dataclass(frozen=True)
 class Lattice:
-    """Points of a lattice and the area each represents (m^2 per unit width)."""
+    """Points of a lattice and the area each represents (m^2 per unit width); for boundary
+    particles also the unit wall normal into the fluid (nx, ny; None for a fluid lattice)."""
 
     x: np.ndarray
     y: np.ndarray
     area: np.ndarray
+    nx: np.ndarray | None = None
+    ny: np.ndarray | None = None
 
     @property
     def n(self) -> int:
         return int(self.x.size)
+
+    def subset(self, keep: np.ndarray) -> "Lattice":
+        """The points where ``keep`` is true, with their normals."""
+        pick = (lambda a: None if a is None else a[keep])  # noqa: E731
+        return Lattice(self.x[keep], self.y[keep], self.area[keep], pick(self.nx), pick(self.ny))
+
+
+def nearest_surface_normals(px, py, ax, ay, bx, by, *, tie: float = 1e-6):
+    """(nx, ny): for each point p, the unit vector from p to its nearest point q on the segments
+    a_k -> b_k, the wall normal into the fluid at a boundary particle that lies inside a solid
+    (segments: the solid's surface) or outside a container (segments: its walls). Where several
+    segments are nearest within ``tie`` x the distance (a particle on a wedge's centre line, a
+    tank's corner), the mean of their directions (the bisector). Points on a segment: (0, 0)."""
+    px = np.asarray(px, float)[:, None]
+    py = np.asarray(py, float)[:, None]
+    ax, ay, bx, by = (np.asarray(a, float)[None, :] for a in (ax, ay, bx, by))
+    ex, ey = bx - ax, by - ay
+    t = np.clip(((px - ax) * ex + (py - ay) * ey) / np.maximum(ex * ex + ey * ey, 1e-300), 0.0, 1.0)
+    qx, qy = ax + t * ex - px, ay + t * ey - py
+    d = np.hypot(qx, qy)
+    dmin = d.min(axis=1, keepdims=True)
+    near = d <= dmin * (1.0 + tie)
+    safe = np.where(d > 0, d, 1.0)
+    sx = np.where(near, qx / safe, 0.0).sum(axis=1)
+    sy = np.where(near, qy / safe, 0.0).sum(axis=1)
+    norm = np.hypot(sx, sy)
+    ok = (norm > 1e-12) & (dmin[:, 0] > 0)
+    return np.where(ok, sx / np.where(ok, norm, 1.0), 0.0), np.where(ok, sy / np.where(ok, norm, 1.0), 0.0)
 
 
 def block(x0: float, x1: float, y0: float, y1: float, dx: float) -> Lattice:
@@ -38,10 +69,14 @@ def block(x0: float, x1: float, y0: float, y1: float, dx: float) -> Lattice:
 
 
 def join(*parts: Lattice) -> Lattice:
+    """One lattice of several (normals where every part has them)."""
+    normals = all(p.nx is not None for p in parts)
     return Lattice(
         np.concatenate([p.x for p in parts]),
         np.concatenate([p.y for p in parts]),
         np.concatenate([p.area for p in parts]),
+        np.concatenate([p.nx for p in parts]) if normals else None,
+        np.concatenate([p.ny for p in parts]) if normals else None,
     )
 
 
@@ -53,12 +88,16 @@ def wall_layers(h_factor: float, support: float = 2.0) -> int:
 def tank_walls(length: float, height: float, dx: float, layers: int) -> Lattice:
     """Boundary particles of an open-top tank [0, length] x [0, height]: ``layers`` layers of a
     Cartesian lattice below the floor and outside both side walls (corners filled), each layer
-    dx thick, so the first wall layer lies half a spacing outside the wall line."""
+    dx thick, so the first wall layer lies half a spacing outside the wall line; each with the
+    normal toward its nearest wall point (diagonal in the corners)."""
     t = layers * dx
     left = block(-t, 0.0, -t, height, dx)
     right = block(length, length + t, -t, height, dx)
     floor = block(0.0, length, -t, 0.0, dx)
-    return join(left, right, floor)
+    walls = join(left, right, floor)
+    nx, ny = nearest_surface_normals(walls.x, walls.y, [0.0, 0.0, length], [height, 0.0, 0.0],
+                                     [0.0, length, length], [0.0, 0.0, height])
+    return Lattice(walls.x, walls.y, walls.area, nx, ny)
 
 
 def wedge_body(deadrise_deg: float, breadth: float, dx: float, layers: int, *, centreline: bool = True) -> Lattice:
@@ -110,4 +149,7 @@ def wedge_body(deadrise_deg: float, breadth: float, dx: float, layers: int, *, c
     if lid_x:
         xr = np.concatenate([xr] + lid_x)
         yr = np.concatenate([yr] + lid_y)
-    return Lattice(xr, yr, np.full(xr.size, dx * dx))
+    # normals toward the nearest of the faces and the top (a centre-line particle: straight down)
+    nx, ny = nearest_surface_normals(xr, yr, [0.0, 0.0, half], [0.0, 0.0, top], [half, -half, -half],
+                                     [top, top, top])
+    return Lattice(xr, yr, np.full(xr.size, dx * dx), nx, ny)

@@ -91,7 +91,8 @@ class Scheme:
         """Human-readable list of the terms this scheme evaluates."""
         cfg = self.config
         pressure = {"standard": "pressure gradient",
-                    "riemann": f"Riemann interface pressure (eta={cfg.riemann_eta:g})",
+                    "riemann": f"Riemann interface pressure (eta={cfg.riemann_eta:g}"
+                               + (", wall-normal at walls)" if cfg.riemann_wall == "normal" else ")"),
                     "tic": "pressure gradient with tensile-instability control"}[cfg.pressure]
         out = [f"kernel={cfg.kernel}", "continuity", pressure, "gravity"]
         if cfg.backend != "cpu":
@@ -144,6 +145,27 @@ def diffusion_term(config: SchemeConfig, *, dx: float | None = None, c0: float |
     return DIFFUSION_TERMS[config.diffusion]
 
 
+def wall_normal_dissipation(config: SchemeConfig) -> bool:
+    """Whether the Riemann dissipation at walls is the wall-normal form (``riemann_wall``)."""
+    return config.pressure == "riemann" and config.riemann_wall == "normal"
+
+
+def pressure_term(config: SchemeConfig):
+    """The njit pressure term; with the wall-normal Riemann dissipation its pair dissipation
+    stays between fluid particles (``physics.riemann``)."""
+    if wall_normal_dissipation(config):
+        return riemann.riemann_pressure_fluid
+    return PRESSURE_TERMS[config.pressure]
+
+
+def wall_term(config: SchemeConfig):
+    """The njit wall term of the rates pass: the Riemann dissipation along the wall normal, or
+    none."""
+    if wall_normal_dissipation(config):
+        return riemann.riemann_wall_dissipation
+    return riemann.no_wall_term
+
+
 @lru_cache(maxsize=None)
 def build_scheme(config: SchemeConfig, *, dx: float | None = None, c0: float | None = None,
                  bodies: bool = True) -> Scheme:
@@ -163,7 +185,7 @@ def build_scheme(config: SchemeConfig, *, dx: float | None = None, c0: float | N
         VISCOSITY_TERMS[config.viscosity], sps, diffusion_term(config, dx=dx, c0=c0),
         xsph.xsph_term if config.xsph_eps > 0 else xsph.no_xsph,
         turbulence.velocity_gradient_term if lagged else None,
-        bodies, PRESSURE_TERMS[config.pressure],
+        bodies, pressure_term(config), wall_term(config),
     )
     sps_pass = backend.make_sps_loop(kernel.fw, kernel.support) if config.sps and not lagged else None
     filt = (

@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from .config import ConfigError
-from .geometry import Lattice
+from .geometry import Lattice, nearest_surface_normals
 
 
 @dataclass(frozen=True)
@@ -144,7 +144,8 @@ class Section:
             ys.append(py[keep])
         x = np.concatenate(xs)
         y = np.concatenate(ys)
-        return Lattice(x, y, np.full(x.size, dx * dx))
+        nx, ny = nearest_surface_normals(x, y, self.x, self.y, np.roll(self.x, -1), np.roll(self.y, -1))
+        return Lattice(x, y, np.full(x.size, dx * dx), nx, ny)
 
 
 def _from_keel(x: np.ndarray, y: np.ndarray, name: str) -> Section:

@@ -14,7 +14,7 @@ from .integrators import INTEGRATORS
 from .neighbors import CellGrid, CellList, VerletList
 from .physics.eos import tait_b
 from .physics.timestep import step_from_maxima, time_step
-from .scheme import build_scheme
+from .scheme import build_scheme, wall_normal_dissipation
 from .state import BODY, FLUID, OUT, Particles, take_into
 from .workspace import Workspace
 
@@ -137,6 +137,8 @@ class Simulation:
         self.params = self.scheme.params(dx=dx, c0=c0)
         self.domain = domain
         self.bodies = bodies if bodies is not None else BodySet()
+        #: the world wall normals of turned bodies (BodySet.wall_normals), if the scheme reads them
+        self._normal_scratch: dict | None = {} if wall_normal_dissipation(scheme_config) else None
         self.integrator = integrator or INTEGRATORS[self.config.integrator]()
         self.density_ratio_limit = density_ratio_limit
         self.max_out_fraction = max_out_fraction
@@ -257,10 +259,17 @@ class Simulation:
         self.scheme.sps_pass(p.x, p.y, *self._pair_velocity(), p.rho, p.m, p.kind,
                              *self._neighbour_args(), self.params, w.txx, w.txy, w.tyy)
 
+    def _wall_normals(self) -> tuple[np.ndarray, np.ndarray]:
+        """The boundary particles' wall normals as the rates pass reads them (world frame)."""
+        p = self.particles
+        if self._normal_scratch is None:  # not read: the particles' own arrays, unturned
+            return p.nx_ref, p.ny_ref
+        return self.bodies.wall_normals(p, self._normal_scratch)
+
     def _rates_pass(self) -> None:
         p, w = self.particles, self.work
         self.scheme.rates(p.x, p.y, *self._pair_velocity(), p.rho, w.pr, p.m, p.kind, w.txx, w.txy,
-                          w.tyy, w.grx, w.gry,
+                          w.tyy, w.grx, w.gry, *self._wall_normals(),
                           *self._neighbour_args(), self.params,
                           w.drho, w.ax, w.ay, w.xu, w.xv, w.vsig, w.fbx, w.fby,
                           w.fbm, w.nxx, w.nxy, w.nyy)

@@ -21,7 +21,10 @@ BODY = 2
 OUT = 3
 
 #: per-particle arrays, in the order they are stored and reordered
-ARRAY_NAMES = ("x", "y", "u", "v", "rho", "p", "m", "kind", "body", "x_ref", "y_ref", "pid")
+ARRAY_NAMES = ("x", "y", "u", "v", "rho", "p", "m", "kind", "body", "x_ref", "y_ref", "nx_ref",
+               "ny_ref", "pid")
+#: arrays an older checkpoint may lack (``io.checkpoint`` takes them from the case's build)
+OPTIONAL_ARRAY_NAMES = ("nx_ref", "ny_ref")
 
 
 @dataclass
@@ -36,6 +39,9 @@ class Particles:
     kind      FLUID, WALL, BODY or OUT (int8)
     body      index of the rigid body a BODY particle belongs to, -1 otherwise (int32)
     x_ref, y_ref  position relative to the body's reference point (BODY particles; 0 otherwise)
+    nx_ref, ny_ref  unit normal of the wall at a boundary particle, into the fluid: in the body's
+              frame at theta = 0 for BODY particles (as x_ref, y_ref), fixed for WALL particles;
+              0 for fluid (``geometry``; read by the wall-normal Riemann dissipation)
     pid       a stable particle id (int64): arrays are reordered by cell, ids follow the particles
     """
 
@@ -50,6 +56,8 @@ class Particles:
     body: np.ndarray
     x_ref: np.ndarray
     y_ref: np.ndarray
+    nx_ref: np.ndarray
+    ny_ref: np.ndarray
     pid: np.ndarray
 
     @property
@@ -108,6 +116,8 @@ def make_particles(
     body: np.ndarray | None = None,
     x_ref: np.ndarray | None = None,
     y_ref: np.ndarray | None = None,
+    nx_ref: np.ndarray | None = None,
+    ny_ref: np.ndarray | None = None,
 ) -> Particles:
     """Build a Particles object at rest (u = v = 0, p = 0) from positions, density, mass, kind."""
     n = x.shape[0]
@@ -124,6 +134,8 @@ def make_particles(
         body=np.full(n, -1, dtype=np.int32) if body is None else np.ascontiguousarray(body, np.int32),
         x_ref=np.zeros(n) if x_ref is None else f64(x_ref),
         y_ref=np.zeros(n) if y_ref is None else f64(y_ref),
+        nx_ref=np.zeros(n) if nx_ref is None else f64(nx_ref),
+        ny_ref=np.zeros(n) if ny_ref is None else f64(ny_ref),
         pid=np.arange(n, dtype=np.int64),
     )
 

@@ -5,7 +5,7 @@ mirrored into ghost particles appended after the real ones (kept in place, and o
 sources' state, while the set of sources is unchanged, so that the stored neighbour list stays
 valid; renumbered when the real particles are reordered), and refreshed after the predictor: position x' = 2 x_m - x,
 velocity u' = -u, the same v, density, pressure, mass and kind (a body particle's ghost keeps
-its body and a mirrored x_ref, so the imposed motion places it on the mirror side). Ghosts take
+its body and a mirrored x_ref and wall normal, so the imposed motion places it on the mirror side). Ghosts take
 part in every sum as neighbours, never in the integration of the real particles (their own
 updates are overwritten at the next refresh). A real fluid particle that crosses the plane is
 reflected back. This is the mirror boundary of e.g. Monaghan (1994) / Libersky et al. (1993);
@@ -22,7 +22,7 @@ from numba import njit
 from .state import ARRAY_NAMES, FLUID
 
 #: arrays that change sign under the mirror
-ODD = ("u", "x_ref")
+ODD = ("u", "x_ref", "nx_ref")
 #: workspace arrays that change sign under the mirror (x-components, and the shear stress txy)
 ODD_WORK = ("ax", "xu", "fbx", "fbm", "txy")  # fbm: a moment changes sign too
 

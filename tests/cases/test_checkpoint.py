@@ -147,3 +147,27 @@ def test_half_domain_wedge_resume_is_bitwise_identical(tmp_path):
         assert np.array_equal(getattr(a.particles, name), getattr(b.particles, name)), name
     for name in ("probes.csv", "force.csv", "wetted.csv", "pressure_distribution_t0.0052.csv"):
         assert (tmp_path / "a" / name).read_text() == (tmp_path / "b" / name).read_text(), name
+
+
+def test_checkpoint_without_wall_normals_resumes_them_from_the_case(tmp_path):
+    """A checkpoint of an older slamsph has no wall normals (nx_ref, ny_ref): the resumed run
+    takes them from the case's build, by particle id, and continues the run with the wall-normal
+    Riemann dissipation, which reads them, bit for bit."""
+    from slamsph.cases import WedgeEntry
+
+    case = WedgeEntry(dx=0.01, t_end=0.02, symmetric=True, distribution_times=(0.0052,),
+                      scheme=SchemeConfig(riemann_wall="normal"), output=OutputConfig(plots=False))
+    straight = run_case(case, tmp_path / "a", quiet=True, max_steps=120)
+    run_case(case, tmp_path / "b", quiet=True, max_steps=60)
+    path = tmp_path / "b" / CHECKPOINT
+    with np.load(path) as z:
+        older = {k: z[k] for k in z.files if k not in ("p_nx_ref", "p_ny_ref")}
+    np.savez(path, **older)
+    assert "p_nx_ref" not in np.load(path).files
+    resumed = run_case(case, tmp_path / "b", quiet=True, max_steps=120, resume=True)
+    a, b = straight.simulation, resumed.simulation
+    assert np.abs(b.particles.ny_ref[b.particles.kind != 0]).max() > 0.5  # normals, not NaN or 0
+    for name in ARRAY_NAMES:
+        assert np.array_equal(getattr(a.particles, name), getattr(b.particles, name)), name
+    for name in ("force.csv", "pressure_distribution_t0.0052.csv"):
+        assert (tmp_path / "a" / name).read_text() == (tmp_path / "b" / name).read_text(), name

@@ -18,6 +18,7 @@ from slamsph.state import FLUID, WALL
 C0 = 20.0
 RHO0 = 1000.0
 NO_GRAD = np.zeros(0)  # the density-gradient arrays that only the Antuono term reads
+KINDS = np.array([FLUID, FLUID], np.int8)  # a fluid pair
 
 
 def _params(eta=3.0, gravity=9.81):
@@ -56,7 +57,7 @@ def test_riemann_pressure_matches_the_interface_pressure(vi, vj):
     pi, pj, rhoi, rhoj = 1200.0, 800.0, 1001.0, 999.5
     rho, pr, m, dx, dy, r, du, dv = _pair(pi, pj, rhoi, rhoj, vi, vj, ri, rj)
     vol_j = m[1] / rho[1]
-    s = riemann_pressure(0, 1, pr, rho, m, du, dv, dx, dy, 1.0 / r, vol_j, prm)
+    s = riemann_pressure(0, 1, pr, rho, m, KINDS, du, dv, dx, dy, 1.0 / r, vol_j, prm)
     p_star = _reference_p_star(pi, pj, vi, vj, ri, rj, 3.0)
     # a_i = -2 m_j P* / (rho_i rho_j) grad W: s = 2 V_j P* / rho_i
     assert s == pytest.approx(2.0 * vol_j * p_star / rhoi, rel=1e-12)
@@ -70,7 +71,7 @@ def test_riemann_pressure_without_limiter_is_the_usual_symmetric_form():
     prm = _params(eta=0.0)
     rho, pr, m, dx, dy, r, du, dv = _pair(1500.0, 300.0, 1000.0, 1000.0, (1.0, 0.0), (-1.0, 0.0),
                                           (0.0, 0.0), (0.01, 0.0))
-    s = riemann_pressure(0, 1, pr, rho, m, du, dv, dx, dy, 1.0 / r, m[1] / rho[1], prm)
+    s = riemann_pressure(0, 1, pr, rho, m, KINDS, du, dv, dx, dy, 1.0 / r, m[1] / rho[1], prm)
     assert s == pytest.approx(m[1] * (pr[0] + pr[1]), rel=1e-12)
 
 
@@ -187,13 +188,13 @@ def test_tensile_instability_control_takes_the_pressure_difference_under_tension
     args = (1.0, 1.0, 0.01, 0.0, 100.0, 0.1, prm)  # du, dv, dx, dy, ir, vj, prm (unused)
     for p_i, p_j in ((500.0, -200.0), (-300.0, 400.0), (-300.0, -300.0)):
         pr = np.array([p_i, p_j]) / rho ** 2
-        s = tic_pressure_term(0, 1, pr, rho, m, *args)
+        s = tic_pressure_term(0, 1, pr, rho, m, KINDS, *args)
         if p_i >= 0:
-            assert s == pressure_term(0, 1, pr, rho, m, *args)
+            assert s == pressure_term(0, 1, pr, rho, m, KINDS, *args)
         else:
             assert s == pytest.approx(m[1] * (pr[1] - pr[0]), rel=1e-14)
     pr = np.full(2, -300.0) / rho ** 2  # equal tension: no force at all
-    assert tic_pressure_term(0, 1, pr, rho, m, *args) == 0.0
+    assert tic_pressure_term(0, 1, pr, rho, m, KINDS, *args) == 0.0
 
 
 def test_named_schemes_and_the_default():

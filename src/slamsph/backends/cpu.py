@@ -43,6 +43,7 @@ from numba import njit, prange
 
 from ..physics.continuity import continuity_term
 from ..physics.momentum import pressure_term
+from ..physics.riemann import no_wall_term
 from ..physics.turbulence import sps_stress
 from ..state import BODY, FLUID
 from .jit_cache import cached
@@ -75,10 +76,12 @@ def pair_reciprocals(r2e, rho_i, rho_j, m_j, r):
 
 @lru_cache(maxsize=None)
 def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradient, bodies=True,
-                    pressure=pressure_term):
+                    pressure=pressure_term, wall=no_wall_term):
     """One fused neighbour pass: density rate, acceleration, XSPH velocity and signal speed
     (``fw_fn`` the kernel's fw_ir(r, 1/r, h), ``w_fn`` its W; ``pressure`` the pressure term,
-    ``physics.momentum.pressure_term`` or ``physics.riemann.riemann_pressure``).
+    ``physics.momentum.pressure_term`` or ``physics.riemann.riemann_pressure``; ``wall`` the
+    wall term, ``physics.riemann.riemann_wall_dissipation`` or the no-op, which reads the
+    boundary particles' unit wall normals wnx, wny).
 
     drho_i  continuity (seed Eq. 7) + density diffusion (if chosen): all particles; boundary
             particles sum the continuity term only
@@ -130,8 +133,8 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
         return d, from_bits(mubits)
 
     @njit(fastmath=PAIR_FASTMATH, error_model="numpy")
-    def fluid_sums(i, nbr, lo, hi, x, y, u, v, rho, pr, m, kind, txx, txy, tyy, grx, gry, prm,
-                   fbx, fby, fbm):
+    def fluid_sums(i, nbr, lo, hi, x, y, u, v, rho, pr, m, kind, txx, txy, tyy, grx, gry, wnx,
+                   wny, prm, fbx, fby, fbm):
         """All pair sums of a fluid particle over its listed neighbours nbr[lo:hi] (one loop
         with no test per pair, which LLVM vectorises; pairs beyond the support have no kernel
         weight, the signal speed is masked). The body shares are stored in fbx[i], fby[i],
@@ -174,11 +177,12 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
             d += diffusion(i, j, rho, pr, m, kind, dx, dy, ir2e, ir, vj, gx, gy, grx, gry, prm)
             mu = abs(h * (du * dx + dv * dy) * ir2e)
             mubits = max(mubits, as_bits(mu if r2 < support2 else 0.0))
-            s = pressure(i, j, pr, rho, m, du, dv, dx, dy, ir, vj, prm)
+            s = pressure(i, j, pr, rho, m, kind, du, dv, dx, dy, ir, vj, prm)
+            wlx, wly = wall(i, j, kind, wnx, wny, rho, du, dv, fw, r, vj, prm)
             vx, vy = viscosity(i, j, rho, m, dx, dy, ir2e, irs, du, dv, gx, gy, prm)
             tx, ty = sps(i, j, txx, txy, tyy, m, gx, gy)
-            fx = vx + tx - s * gx
-            fy = vy + ty - s * gy
+            fx = vx + tx + wlx - s * gx
+            fy = vy + ty + wly - s * gy
             axi += fx
             ayi += fy
             if bodies:
@@ -199,7 +203,7 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
         return d, from_bits(mubits), axi, ayi, xsu, xsv, g11, g12, g22
 
     @njit(parallel=True)
-    def rates(x, y, u, v, rho, pr, m, kind, txx, txy, tyy, grx, gry, start, nbr, prm,
+    def rates(x, y, u, v, rho, pr, m, kind, txx, txy, tyy, grx, gry, wnx, wny, start, nbr, prm,
               drho, ax, ay, xu, xv, vsig, fbx, fby, fbm, nxx, nxy, nyy):
         n = x.shape[0]
         for chunk in prange((n + CHUNK - 1) // CHUNK):
@@ -222,7 +226,8 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
                     continue
                 (drho[i], vsig[i], axi, ayi, xsu, xsv,
                  g11, g12, g22) = fluid_sums(i, nbr, lo, hi, x, y, u, v, rho, pr, m, kind, txx,
-                                             txy, tyy, grx, gry, prm, fbx, fby, fbm)
+                                             txy, tyy, grx, gry, wnx, wny, prm, fbx, fby,
+                                             fbm)
                 ax[i] = axi + prm.gx
                 ay[i] = ayi + prm.gy
                 xu[i] = prm.eps_xsph * xsu

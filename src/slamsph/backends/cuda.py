@@ -27,6 +27,7 @@ from numba import cuda
 from ..neighbors import row_range
 from ..physics.continuity import continuity_term
 from ..physics.momentum import pressure_term
+from ..physics.riemann import no_wall_term
 from ..physics.turbulence import no_velocity_gradient, sps_stress, velocity_gradient_term
 from ..state import BODY, FLUID
 
@@ -76,7 +77,7 @@ def _launch(kernel, n, *args):
 
 @lru_cache(maxsize=None)
 def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradient, bodies=True,
-                    pressure=pressure_term):
+                    pressure=pressure_term, wall=no_wall_term):
     """GPU version of ``slamsph.backends.cpu.make_rates_loop`` (same arguments, same outputs;
     ``bodies`` is accepted and ignored: the body-force and body-moment shares are always
     summed here)."""
@@ -90,12 +91,13 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
     grad_d = device(gradient if lagged else no_velocity_gradient)
     cont_d = device(continuity_term)
     pres_d = device(pressure)
+    wall_d = device(wall)
     stress_d = device(sps_stress)
     range_d = device(row_range)
 
     @cuda.jit
-    def kernel(x, y, u, v, rho, pr, m, kind, txx, txy, tyy, grx, gry, cell_of, cell_start, order,
-               ncx, prm, drho, ax, ay, xu, xv, vsig, fbx, fby, fbm, nxx, nxy, nyy):
+    def kernel(x, y, u, v, rho, pr, m, kind, txx, txy, tyy, grx, gry, wnx, wny, cell_of, cell_start,
+               order, ncx, prm, drho, ax, ay, xu, xv, vsig, fbx, fby, fbm, nxx, nxy, nyy):
         i = cuda.grid(1)
         n = x.shape[0]
         if i >= n:
@@ -151,11 +153,12 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
                 mu = abs(h * (du * dx + dv * dy) * ir2e)
                 if mu > mumax:
                     mumax = mu
-                s = pres_d(i, j, pr, rho, m, du, dv, dx, dy, 1.0 / r, vj, prm)
+                s = pres_d(i, j, pr, rho, m, kind, du, dv, dx, dy, 1.0 / r, vj, prm)
+                wlx, wly = wall_d(i, j, kind, wnx, wny, rho, du, dv, fw, r, vj, prm)
                 vx, vy = visc_d(i, j, rho, m, dx, dy, ir2e, irs, du, dv, gx, gy, prm)
                 tx, ty = sps_d(i, j, txx, txy, tyy, m, gx, gy)
-                fx = vx + tx - s * gx
-                fy = vy + ty - s * gy
+                fx = vx + tx + wlx - s * gx
+                fy = vy + ty + wly - s * gy
                 axi += fx
                 ayi += fy
                 if kind[j] == BODY:
@@ -204,10 +207,11 @@ def make_rates_loop(fw_fn, w_fn, support, viscosity, sps, diffusion, xsph, gradi
 
     buf = _Buffers()
 
-    def rates(x, y, u, v, rho, pr, m, kind, txx, txy, tyy, grx, gry, cell_of, cell_start, order,
-              ncx, prm, drho, ax, ay, xu, xv, vsig, fbx, fby, fbm, nxx, nxy, nyy):
+    def rates(x, y, u, v, rho, pr, m, kind, txx, txy, tyy, grx, gry, wnx, wny, cell_of, cell_start,
+              order, ncx, prm, drho, ax, ay, xu, xv, vsig, fbx, fby, fbm, nxx, nxy, nyy):
         ins = [buf.upload(k, a) for k, a in enumerate(
-            (x, y, u, v, rho, pr, m, kind, txx, txy, tyy, grx, gry, cell_of, cell_start, order))]
+            (x, y, u, v, rho, pr, m, kind, txx, txy, tyy, grx, gry, wnx, wny, cell_of, cell_start,
+             order))]
         host_out = (drho, ax, ay, xu, xv, vsig, fbx, fby, fbm, nxx, nxy, nyy)
         outs = [buf.output(100 + k, a) for k, a in enumerate(host_out)]
         _launch(kernel, x.shape[0], *ins, ncx, prm, *outs)

@@ -117,8 +117,11 @@ class Case:
     def particles_from(self, lattice, kind: int, *, surface: float, c0: float, **kw) -> Particles:
         """Particles on a lattice with hydrostatic density below ``surface`` (rho0 above it for
         boundaries) and mass = density x lattice area, so that a kernel sum of mass returns the
-        hydrostatic density (needed for the density filters)."""
+        hydrostatic density (needed for the density filters); the lattice's wall normals as the
+        particles' nx_ref, ny_ref unless ``kw`` gives them (a body's, in its own frame)."""
         rho = self.hydrostatic(lattice.y, surface, c0)
+        if lattice.nx is not None and "nx_ref" not in kw:
+            kw = dict(kw, nx_ref=lattice.nx, ny_ref=lattice.ny)
         return make_particles(lattice.x, lattice.y, rho=rho, m=rho * lattice.area,
                               kind=np.full(lattice.n, kind), **kw)
 

@@ -361,18 +361,17 @@ class EntryMotion:
         from ..symmetry import MirrorPlane
 
         xm = self.x_centre
-        keep = walls.x > xm
-        walls = Lattice(walls.x[keep], walls.y[keep], walls.area[keep])
-        keep = body.x > 0
-        body = Lattice(body.x[keep], body.y[keep], body.area[keep])
+        walls = walls.subset(walls.x > xm)
+        body = body.subset(body.x > 0)
         return walls, body, MirrorPlane(xm, self.scheme.h_factor * self.dx * 2.0 + self.dx)
 
     def placed(self, lattice: Lattice) -> Lattice:
         """The body lattice (relative to the reference point, unheeled) where it is at t = 0."""
         x0, y0, th = self.pose(0.0)
         c, s = math.cos(th), math.sin(th)
+        turn = (lambda ax, ay: (None, None) if ax is None else (c * ax - s * ay, s * ax + c * ay))  # noqa: E731
         return Lattice(x0 + c * lattice.x - s * lattice.y, y0 + s * lattice.x + c * lattice.y,
-                       lattice.area)
+                       lattice.area, *turn(lattice.nx, lattice.ny))
 
 
 class BodyMotionRecord:

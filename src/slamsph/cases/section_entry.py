@@ -211,7 +211,8 @@ class SectionEntry(EntryMotion, Case):
             walls, body, mirror = self.half_domain(walls, body)
         motion = self.body_motion()
         body_p = self.particles_from(self.placed(body), BODY, surface=self.depth,
-                                     c0=c0, body=np.zeros(body.n, np.int32), x_ref=body.x, y_ref=body.y)
+                                     c0=c0, body=np.zeros(body.n, np.int32), x_ref=body.x, y_ref=body.y,
+                                     nx_ref=body.nx, ny_ref=body.ny)
         parts = join_particles(self.particles_from(fluid, FLUID, surface=self.depth, c0=c0),
                                self.particles_from(walls, WALL, surface=self.depth, c0=c0), body_p)
         x_lo = xm if self.symmetric else 0.0

@@ -265,7 +265,8 @@ class WedgeEntry(EntryMotion, Case):
         motion = self.body_motion()
         body = self.particles_from(
             self.placed(wedge), BODY, surface=self.depth, c0=c0,
-            body=np.zeros(wedge.n, np.int32), x_ref=wedge.x, y_ref=wedge.y,
+            body=np.zeros(wedge.n, np.int32), x_ref=wedge.x, y_ref=wedge.y, nx_ref=wedge.nx,
+            ny_ref=wedge.ny,
         )
         parts = join_particles(
             self.particles_from(fluid, FLUID, surface=self.depth, c0=c0),

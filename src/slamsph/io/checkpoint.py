@@ -3,7 +3,8 @@
 A checkpoint is one ``.npz`` file (numpy's zip of arrays, no pickles) holding
 
 * every particle array (``state.ARRAY_NAMES``, in their current, cell-sorted order: the order
-  of the sums matters for a bitwise-identical continuation),
+  of the sums matters for a bitwise-identical continuation; a checkpoint of an older slamsph
+  without the wall normals ``nx_ref``, ``ny_ref`` gets them from the case's build, by id),
 * the integrator's carried workspace arrays (``Workspace.CARRIED``: the rates of the last
   evaluation that the next predictor step uses),
 * the positions at which the neighbour list was last built (``nl_x_built``, ``nl_y_built``, of
@@ -31,7 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from ..config import ConfigError
-from ..state import ARRAY_NAMES, Particles
+from ..state import ARRAY_NAMES, OPTIONAL_ARRAY_NAMES, Particles
 from .files import atomic_path
 
 #: the checkpoint a run resumes from
@@ -98,7 +99,7 @@ def load_checkpoint(path: str | Path) -> Checkpoint:
             data = {k: z[k] for k in z.files}
     except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
         raise CheckpointError(f"checkpoint {path} cannot be read: {exc}") from None
-    missing = [k for k in [f"p_{n}" for n in ARRAY_NAMES]
+    missing = [k for k in [f"p_{n}" for n in ARRAY_NAMES if n not in OPTIONAL_ARRAY_NAMES]
                + [f"w_{n}" for n in CARRIED if n not in OPTIONAL_CARRIED]
                + ["t", "step_count", "dt", "dt_floor", "meta"] if k not in data]
     if missing:
@@ -107,8 +108,9 @@ def load_checkpoint(path: str | Path) -> Checkpoint:
     if meta.get("format_version") != FORMAT_VERSION:
         raise CheckpointError(f"checkpoint {path} has format version {meta.get('format_version')!r}; "
                               f"this slamsph reads version {FORMAT_VERSION}")
-    particles = Particles(**{n: np.ascontiguousarray(data[f"p_{n}"]) for n in ARRAY_NAMES})
     n_saved = data["p_x"].shape[0]
+    particles = Particles(**{n: np.ascontiguousarray(data[f"p_{n}"]) if f"p_{n}" in data
+                             else np.full(n_saved, np.nan) for n in ARRAY_NAMES})
     carried = {n: np.ascontiguousarray(data[f"w_{n}"]) if f"w_{n}" in data else np.zeros(n_saved)
                for n in CARRIED}
     for k in ("nl_x_built", "nl_y_built", "mirror_sources"):  # optional (see the module's docstring)
@@ -123,6 +125,13 @@ def restore(sim, ckpt: Checkpoint) -> None:
     if ckpt.particles.n != sim.n_real:
         raise CheckpointError(f"checkpoint has {ckpt.particles.n} particles, the case builds "
                               f"{sim.n_real}: it belongs to another configuration")
+    for name in OPTIONAL_ARRAY_NAMES:  # an older checkpoint: the case's build has them, by id
+        saved = getattr(ckpt.particles, name)
+        if np.isnan(saved).any():
+            built = getattr(sim.particles, name)[: sim.n_real]
+            by_id = np.empty_like(built)
+            by_id[sim.particles.pid[: sim.n_real]] = built
+            saved[:] = by_id[ckpt.particles.pid]
     sim.particles = ckpt.particles
     sim.resize(sim.n_real, ghost_sources=np.empty(0, np.int64))  # ghosts come back at the next step
     for name in CARRIED:

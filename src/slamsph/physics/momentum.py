@@ -40,7 +40,7 @@ from numba import njit
 
 
 @njit(inline="always", cache=True)
-def pressure_term(i, j, pr, rho, m, du, dv, dx, dy, ir, vj, prm):
+def pressure_term(i, j, pr, rho, m, kind, du, dv, dx, dy, ir, vj, prm):
     """Scalar s with a_i += -s grad_i W_ij: s = m_j (p_i/rho_i^2 + p_j/rho_j^2), pr = p/rho^2.
     (The other arguments are those of every pressure term: ``physics.riemann.riemann_pressure``
     reads them; here they are unused and compiled away.)"""
@@ -48,7 +48,7 @@ def pressure_term(i, j, pr, rho, m, du, dv, dx, dy, ir, vj, prm):
 
 
 @njit(inline="always", cache=True)
-def tic_pressure_term(i, j, pr, rho, m, du, dv, dx, dy, ir, vj, prm):
+def tic_pressure_term(i, j, pr, rho, m, kind, du, dv, dx, dy, ir, vj, prm):
     """``pressure_term`` with tensile-instability control: s = m_j (p_j/rho_j^2 - p_i/rho_i^2)
     where p_i < 0 (module docstring)."""
     pri = pr[i]

@@ -45,6 +45,23 @@ equations (the momentum in its (p_i + p_j)/(rho_i rho_j) form). Here:
     (boundary particles carry the wall model's pressure: their own with dynamic boundaries,
     the fluid's extrapolated one with ``wall = 'adami'``).
 
+**At walls** (``riemann_wall``). Zhang et al. (2017, Sec. 3.3) pose the fluid-wall Riemann problem
+along the wall's normal n_w (unit, into the fluid), with the wall state mirrored, U_R = 2 u_w . n_w
+- U_L, U_L = -v_i . n_w: the jump is twice the fluid's approach to the wall, and the dissipation
+acts along n_w::
+
+    U_L - U_R = -2 (v_i - v_w) . n_w,   beta_w = min(eta max(U_L - U_R, 0) / c0, 1)
+    a_i += 2 V_w D_iw |grad_i W_iw| n_w / rho_i,   D_iw = beta_w rho0 c0 (U_L - U_R) / 2
+
+(``riemann_wall_dissipation``; the mean pressure p_bar of the pair stays in the pair form, and a
+wall pair gets no other dissipation: ``riemann_pressure_fluid``). ``riemann_wall = 'pair'`` treats
+a boundary neighbour as fluid, along e_ij: fluid sliding *along* a wall then approaches the wall
+particles ahead of it and leaves those behind, and the limiter dissipates only the approaching
+pairs, a drag of order eta rho0 u_t^2 / 2 on the flow along the wall (the jet up a wedge face
+runs at several times the entry speed) whose reaction pulls the body along the flow: measured on
+the 45 deg wedge at dx = 1.6 mm, the body force 5.7% above the similarity solution's (2.5% with
+the wall form), while the face pressure's own integral was within 1.2%.
+
 The continuity dissipation is a density diffusion of coefficient delta_eff = r_ij / (2 h)
 (0.25-1 over the kernel support) in the notation of Molteni & Colagrossi (2009): several times
 the usual delta = 0.1, with no free parameter.
@@ -58,18 +75,59 @@ from ..state import FLUID
 
 
 @njit(inline="always", cache=True)
-def riemann_pressure(i, j, pr, rho, m, du, dv, dx, dy, ir, vj, prm):
+def limited_dissipation(jump, prm):
+    """beta rho0 c0 jump / 2 with beta = min(eta max(jump, 0) / c0, 1): the dissipative part of
+    P* for the velocity jump U_L - U_R (Zhang et al. 2017, Sec. 3.2)."""
+    beta = min(prm.riemann_eta * max(jump, 0.0) / prm.c0, 1.0)
+    return 0.5 * beta * prm.rho0 * prm.c0 * jump
+
+
+@njit(inline="always", cache=True)
+def riemann_pressure(i, j, pr, rho, m, kind, du, dv, dx, dy, ir, vj, prm):
     """s_ij = 2 V_j P*_ij / rho_i (a_i += -s_ij grad_i W_ij) with the limited interface pressure
-    of Zhang et al. (2017); pr = p / rho^2, du = u_i - u_j, (dx, dy) = r_i - r_j, ir = 1/r_ij,
-    vj = m_j / rho_j."""
+    of Zhang et al. (2017) on every pair; pr = p / rho^2, du = u_i - u_j, (dx, dy) = r_i - r_j,
+    ir = 1/r_ij, vj = m_j / rho_j."""
     rho_i = rho[i]
     rho_j = rho[j]
     p_i = pr[i] * rho_i * rho_i
     p_j = pr[j] * rho_j * rho_j
     approach = -(du * dx + dv * dy) * ir  # U_L - U_R = (v_i - v_j) . e_ij, e_ij = -r_ij / r
-    beta = min(prm.riemann_eta * max(approach, 0.0) / prm.c0, 1.0)
-    p_star = 0.5 * (p_i + p_j) + 0.5 * beta * prm.rho0 * prm.c0 * approach
+    p_star = 0.5 * (p_i + p_j) + limited_dissipation(approach, prm)
     return 2.0 * vj * p_star / rho_i
+
+
+@njit(inline="always", cache=True)
+def riemann_pressure_fluid(i, j, pr, rho, m, kind, du, dv, dx, dy, ir, vj, prm):
+    """``riemann_pressure`` with the dissipation between fluid particles only: a boundary pair
+    keeps the mean pressure, its dissipation is the wall form's (``riemann_wall_dissipation``)."""
+    rho_i = rho[i]
+    rho_j = rho[j]
+    p_i = pr[i] * rho_i * rho_i
+    p_j = pr[j] * rho_j * rho_j
+    approach = -(du * dx + dv * dy) * ir
+    dissipation = limited_dissipation(approach, prm)
+    p_star = 0.5 * (p_i + p_j) + (dissipation if kind[j] == FLUID else 0.0)
+    return 2.0 * vj * p_star / rho_i
+
+
+@njit(inline="always", cache=True)
+def riemann_wall_dissipation(i, j, kind, wnx, wny, rho, du, dv, fw, r, vj, prm):
+    """(a_x, a_y) of the fluid-wall Riemann dissipation along the wall normal (module
+    docstring, Zhang et al. 2017 Sec. 3.3): for a boundary neighbour j with unit normal
+    (wnx[j], wny[j]) into the fluid, 2 V_j D |grad W| n_j / rho_i with the mirrored jump
+    -2 (v_i - v_j) . n_j; (0, 0) for a fluid neighbour. fw = W'(r)/r (grad_i W = fw r_ij)."""
+    nx = wnx[j]
+    ny = wny[j]
+    jump = -2.0 * (du * nx + dv * ny)
+    coef = -2.0 * vj * limited_dissipation(jump, prm) * fw * r / rho[i]
+    wall = kind[j] != FLUID
+    return (coef * nx if wall else 0.0), (coef * ny if wall else 0.0)
+
+
+@njit(inline="always", cache=True)
+def no_wall_term(i, j, kind, wnx, wny, rho, du, dv, fw, r, vj, prm):
+    """No wall term (``riemann_wall = 'pair'``, and every scheme without the Riemann pressure)."""
+    return 0.0, 0.0
 
 
 @njit(inline="always", cache=True)

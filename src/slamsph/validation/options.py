@@ -51,6 +51,8 @@ LADDER = (
          SchemeConfig(), DEFAULT_READOUT),
     Rung("default_fluid", "default scheme, fluid read-out (the default before the reaction read-out)",
          SchemeConfig()),
+    Rung("riemann_wall_normal", "default scheme, Riemann dissipation along the wall normal at walls "
+         "(Zhang et al. 2017, Sec. 3.3)", SchemeConfig(riemann_wall="normal"), DEFAULT_READOUT),
     Rung("riemann_adami", "Riemann solver, Adami wall pressure",
          SchemeConfig.seed(density_filter="none", diffusion="riemann", pressure="riemann", wall="adami")),
     Rung("riemann_adami_fs", "Riemann solver, Adami wall, free-slip mirrored velocity",
