@@ -152,3 +152,40 @@ def test_riemann_wall_option_is_validated_and_named():
         SchemeConfig(riemann_wall="mirror").validate()
     terms = " ".join(build_scheme(SchemeConfig(riemann_wall="normal")).terms)
     assert "wall-normal at walls" in terms
+
+
+def test_body_normals_turn_with_the_body():
+    """A BODY particle's normal is kept in the body's frame (nx_ref, ny_ref) and turned by the
+    body's angle for the rates pass; a WALL particle's stays as it is."""
+    from slamsph.bodies import rotate_body_normals
+
+    kind = np.array([BODY, WALL, FLUID], np.int8)
+    body = np.array([0, -1, -1], np.int32)
+    nx_ref = np.array([0.0, 1.0, 0.0])
+    ny_ref = np.array([-1.0, 0.0, 0.0])
+    th = math.radians(20.0)
+    pose = np.array([[0.0, 0.0, math.cos(th), math.sin(th), 0.0, 0.0, 0.0]])
+    wnx, wny = np.empty(3), np.empty(3)
+    rotate_body_normals(kind, body, nx_ref, ny_ref, pose, wnx, wny)
+    assert (wnx[0], wny[0]) == pytest.approx((math.sin(th), -math.cos(th)), rel=1e-15)
+    assert (wnx[1], wny[1]) == (1.0, 0.0)
+
+
+def test_a_heeled_wedge_reads_its_face_normals_turned():
+    """A wedge heeled by 10 deg: the rates pass reads each face particle's normal turned by the
+    heel, the normal of the face where it is."""
+    from slamsph.bench import case_simulation
+    from slamsph.cases import WedgeEntry
+
+    case = WedgeEntry(dx=0.01, t_end=0.01, heel=10.0,
+                      scheme=SchemeConfig(riemann_wall="normal")).validate()
+    sim = case_simulation(case, steps=1)
+    p = sim.particles
+    wnx, wny = sim._wall_normals()
+    th = math.radians(case.heel)
+    b = math.radians(case.deadrise)
+    face = (math.sin(b), -math.cos(b))
+    body = (p.kind == BODY) & np.isclose(p.nx_ref, face[0]) & np.isclose(p.ny_ref, face[1])  # right face
+    turned = (math.cos(th) * face[0] - math.sin(th) * face[1], math.sin(th) * face[0] + math.cos(th) * face[1])
+    assert body.sum() > 5
+    assert np.allclose(wnx[body], turned[0]) and np.allclose(wny[body], turned[1])
