@@ -59,11 +59,12 @@ def main() -> None:
     old_scheme = old["scheme"].build_scheme(case.scheme, dx=case.dx, c0=c0, bodies=has_bodies)
     old_params = old["scheme"].StepParams(*sim.params)
     base = (p.x, p.y, p.u, p.v, p.rho, w.pr, p.m, p.kind, w.txx, w.txy, w.tyy, nl.start, nl.index)
-    outs = {v: [np.zeros(p.n) for _ in range(11)] for v in ("old", "new")}
-    fbm = np.zeros(p.n)  # the body-moment share (the old loop has none): after fby
-    calls = {"old": lambda: old_scheme.rates(*base, old_params, *outs["old"]),
-             "new": lambda: sim.scheme.rates(*base[:11], w.grx, w.gry, p.nx_ref, p.ny_ref, *base[11:], sim.params,
-                                             *outs["new"][:8], fbm, *outs["new"][8:])}
+    outs = {v: [np.zeros(p.n) for _ in range(12)] for v in ("old", "new")}
+    # the old loop as of 4fe6879 (the density-gradient arrays, the body-moment share fbm, no wall
+    # normals); the new one with the wall normals after the density gradient
+    calls = {"old": lambda: old_scheme.rates(*base[:11], w.grx, w.gry, *base[11:], old_params, *outs["old"]),
+             "new": lambda: sim.scheme.rates(*base[:11], w.grx, w.gry, p.nx_ref, p.ny_ref, *base[11:],
+                                             sim.params, *outs["new"])}
     for call in calls.values():
         call()
     diff = max(float(np.abs(a - b).max() / max(np.abs(a).max(), 1e-300))
