@@ -128,8 +128,8 @@ class SchemeConfig:
                     along the wall normal, with the wall state mirrored; no drag on flow along
                     the wall) or 'pair' (the default: a boundary neighbour treated as fluid,
                     along the pair line). 'normal' removes the body force's excess at 45 deg
-                    but loses particles near the floor in both dam breaks at dx = 10 mm (issue
-                    19's note); ``slamsph.physics.riemann``
+                    but not the profiles' errors, and the MARIN dam break at dx = 10 mm loses
+                    particles with it (issue 19's note); ``slamsph.physics.riemann``
     cfl             Courant number of the variable time step (Monaghan & Kos 1999), in (0, 1]
     resort_every    steps between reorderings of the particle arrays by cell (integer >= 1), on
                     the CUDA backend; on the CPU they are reordered at every build of the

@@ -63,8 +63,9 @@ the 45 deg wedge at dx = 1.6 / 0.8 mm, the body force 5.7 / 4.0% above the simil
 solution's (2.5 / 1.3% with the wall form), while the face pressure's own integral was within
 1.2 / 0.3%. The wall form is not the default: on the wedges' pressure profiles it is no better
 (30 deg, 1.6 mm: cp_max error 15% against 12%, its height 34% against 16%), and on dynamic
-boundaries the dam breaks at dx = 10 mm lose particles next to the floor with it (MARIN at
-t = 1.06 s, Buchner at 1.11 s: density below 0.77 rho0), which the pair form does not.
+boundaries the MARIN dam break at dx = 10 mm loses particles next to the floor with it at
+t = 1.06 s (density below 0.77 rho0), which the pair form does not (the Buchner dam break at
+10 mm loses them with either form: at 1.11 s with this one, 1.48 s with the pair form).
 
 The continuity dissipation is a density diffusion of coefficient delta_eff = r_ij / (2 h)
 (0.25-1 over the kernel support) in the notation of Molteni & Colagrossi (2009): several times
