@@ -29,14 +29,28 @@ class Lattice:
         return Lattice(self.x[keep], self.y[keep], self.area[keep], pick(self.nx), pick(self.ny))
 
 
-def nearest_surface_normals(px, py, ax, ay, bx, by, *, tie: float = 1e-6):
+def nearest_surface_normals(px, py, ax, ay, bx, by, *, tie: float = 1e-6, block: int = 2_000_000):
     """(nx, ny): for each point p, the unit vector from p to its nearest point q on the segments
     a_k -> b_k, the wall normal into the fluid at a boundary particle that lies inside a solid
     (segments: the solid's surface) or outside a container (segments: its walls). Where several
     segments are nearest within ``tie`` x the distance (a particle on a wedge's centre line, a
-    tank's corner), the mean of their directions (the bisector). Points on a segment: (0, 0)."""
-    px = np.asarray(px, float)[:, None]
-    py = np.asarray(py, float)[:, None]
+    tank's corner), the mean of their directions (the bisector). Points on a segment: (0, 0).
+    The points go in chunks of about ``block`` / (number of segments): a fine section's outline
+    has thousands of segments."""
+    px = np.asarray(px, float).ravel()
+    py = np.asarray(py, float).ravel()
+    step = max(1, block // max(1, np.size(ax)))
+    if px.size > step:
+        parts = [_nearest_normals(px[k:k + step], py[k:k + step], ax, ay, bx, by, tie)
+                 for k in range(0, px.size, step)]
+        return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
+    return _nearest_normals(px, py, ax, ay, bx, by, tie)
+
+
+def _nearest_normals(px, py, ax, ay, bx, by, tie):
+    """``nearest_surface_normals`` of one chunk of points."""
+    px = px[:, None]
+    py = py[:, None]
     ax, ay, bx, by = (np.asarray(a, float)[None, :] for a in (ax, ay, bx, by))
     ex, ey = bx - ax, by - ay
     t = np.clip(((px - ax) * ex + (py - ay) * ey) / np.maximum(ex * ex + ey * ey, 1e-300), 0.0, 1.0)
