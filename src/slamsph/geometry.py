@@ -47,14 +47,22 @@ def nearest_surface_normals(px, py, ax, ay, bx, by, *, tie: float = 1e-6, block:
     return _nearest_normals(px, py, ax, ay, bx, by, tie)
 
 
+def segment_offsets(px, py, ax, ay, bx, by) -> tuple[np.ndarray, np.ndarray]:
+    """(ox, oy)[k, m]: point k minus its nearest point on the segment a_m -> b_m (a segment of
+    length 0 is its point a), arrays of shape (points, segments)."""
+    ax, ay, bx, by = (np.asarray(a, float) for a in (ax, ay, bx, by))
+    ex, ey = bx - ax, by - ay
+    L2 = np.where(ex * ex + ey * ey > 0, ex * ex + ey * ey, 1.0)
+    px = np.asarray(px, float)[:, None]
+    py = np.asarray(py, float)[:, None]
+    t = np.clip(((px - ax) * ex + (py - ay) * ey) / L2, 0.0, 1.0)
+    return px - ax - t * ex, py - ay - t * ey
+
+
 def _nearest_normals(px, py, ax, ay, bx, by, tie):
     """``nearest_surface_normals`` of one chunk of points."""
-    px = px[:, None]
-    py = py[:, None]
-    ax, ay, bx, by = (np.asarray(a, float)[None, :] for a in (ax, ay, bx, by))
-    ex, ey = bx - ax, by - ay
-    t = np.clip(((px - ax) * ex + (py - ay) * ey) / np.maximum(ex * ex + ey * ey, 1e-300), 0.0, 1.0)
-    qx, qy = ax + t * ex - px, ay + t * ey - py
+    ox, oy = segment_offsets(px, py, ax, ay, bx, by)
+    qx, qy = -ox, -oy
     d = np.hypot(qx, qy)
     dmin = d.min(axis=1, keepdims=True)
     near = d <= dmin * (1.0 + tie)

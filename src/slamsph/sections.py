@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from .config import ConfigError
-from .geometry import Lattice, nearest_surface_normals
+from .geometry import Lattice, nearest_surface_normals, segment_offsets
 
 
 @dataclass(frozen=True)
@@ -93,13 +93,7 @@ class Section:
 
     def distance_to_surface(self, px, py) -> np.ndarray:
         xc, yc = self._closed()
-        ax, ay, bx, by = xc[:-1], yc[:-1], xc[1:], yc[1:]
-        ex, ey = bx - ax, by - ay
-        L2 = np.where(ex * ex + ey * ey > 0, ex * ex + ey * ey, 1.0)
-        px = np.asarray(px, float)[:, None]
-        py = np.asarray(py, float)[:, None]
-        t = np.clip(((px - ax) * ex + (py - ay) * ey) / L2, 0.0, 1.0)
-        return np.min(np.hypot(px - ax - t * ex, py - ay - t * ey), axis=1)
+        return np.min(np.hypot(*segment_offsets(px, py, xc[:-1], yc[:-1], xc[1:], yc[1:])), axis=1)
 
     def contains(self, px, py) -> np.ndarray:
         from matplotlib.path import Path as MplPath

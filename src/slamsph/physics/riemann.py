@@ -88,17 +88,25 @@ def limited_dissipation(jump, prm):
 
 
 @njit(inline="always", cache=True)
+def interface_pressure_term(p_i, p_j, rho_i, approach, vj, dissipate, prm):
+    """2 V_j P* / rho_i with P* = (p_i + p_j)/2 + the limited dissipation of ``approach`` =
+    U_L - U_R where ``dissipate`` (the mean pressure alone otherwise): the shared body of both
+    pressure terms below (scalar arguments only, as ``riemann_density_flux``)."""
+    dissipation = limited_dissipation(approach, prm)
+    p_star = 0.5 * (p_i + p_j) + (dissipation if dissipate else 0.0)
+    return 2.0 * vj * p_star / rho_i
+
+
+@njit(inline="always", cache=True)
 def riemann_pressure(i, j, pr, rho, m, kind, du, dv, dx, dy, ir, vj, prm):
     """s_ij = 2 V_j P*_ij / rho_i (a_i += -s_ij grad_i W_ij) with the limited interface pressure
     of Zhang et al. (2017) on every pair; pr = p / rho^2, du = u_i - u_j, (dx, dy) = r_i - r_j,
     ir = 1/r_ij, vj = m_j / rho_j."""
     rho_i = rho[i]
     rho_j = rho[j]
-    p_i = pr[i] * rho_i * rho_i
-    p_j = pr[j] * rho_j * rho_j
     approach = -(du * dx + dv * dy) * ir  # U_L - U_R = (v_i - v_j) . e_ij, e_ij = -r_ij / r
-    p_star = 0.5 * (p_i + p_j) + limited_dissipation(approach, prm)
-    return 2.0 * vj * p_star / rho_i
+    return interface_pressure_term(pr[i] * rho_i * rho_i, pr[j] * rho_j * rho_j, rho_i, approach,
+                                   vj, True, prm)
 
 
 @njit(inline="always", cache=True)
@@ -107,12 +115,9 @@ def riemann_pressure_fluid(i, j, pr, rho, m, kind, du, dv, dx, dy, ir, vj, prm):
     keeps the mean pressure, its dissipation is the wall form's (``riemann_wall_dissipation``)."""
     rho_i = rho[i]
     rho_j = rho[j]
-    p_i = pr[i] * rho_i * rho_i
-    p_j = pr[j] * rho_j * rho_j
     approach = -(du * dx + dv * dy) * ir
-    dissipation = limited_dissipation(approach, prm)
-    p_star = 0.5 * (p_i + p_j) + (dissipation if kind[j] == FLUID else 0.0)
-    return 2.0 * vj * p_star / rho_i
+    return interface_pressure_term(pr[i] * rho_i * rho_i, pr[j] * rho_j * rho_j, rho_i, approach,
+                                   vj, kind[j] == FLUID, prm)
 
 
 @njit(inline="always", cache=True)
