@@ -60,9 +60,11 @@ def main() -> None:
     old_params = old["scheme"].StepParams(*sim.params)
     base = (p.x, p.y, p.u, p.v, p.rho, w.pr, p.m, p.kind, w.txx, w.txy, w.tyy, nl.start, nl.index)
     outs = {v: [np.zeros(p.n) for _ in range(12)] for v in ("old", "new")}
-    # the old loop as of 4fe6879 (the density-gradient arrays, the body-moment share fbm, no wall
-    # normals); the new one with the wall normals after the density gradient
-    calls = {"old": lambda: old_scheme.rates(*base[:11], w.grx, w.gry, *base[11:], old_params, *outs["old"]),
+    # the old loop with the wall normals after the density gradient (since 37c26a9), or as of
+    # 4fe6879 (the density-gradient arrays, the body-moment share fbm, no wall normals)
+    old_normals = (p.nx_ref, p.ny_ref) if old_scheme.rates.py_func.__code__.co_argcount == 30 else ()
+    calls = {"old": lambda: old_scheme.rates(*base[:11], w.grx, w.gry, *old_normals, *base[11:], old_params,
+                                             *outs["old"]),
              "new": lambda: sim.scheme.rates(*base[:11], w.grx, w.gry, p.nx_ref, p.ny_ref, *base[11:],
                                              sim.params, *outs["new"])}
     for call in calls.values():

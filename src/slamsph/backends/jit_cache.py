@@ -15,12 +15,19 @@ than the loop that calls it) makes a new key. Numba's own index adds its version
 the signature. A closure over anything this module cannot describe stays uncached (compiled per
 process, as before).
 
-Off by default (``SLAMSPH_JIT_CACHE=1`` turns it on): a loop loaded from numba's cache gives
-answers that differ in the last bits from the same loop compiled in the process (the Martin &
-Moyce dam break's front.csv differs from the 15th digit on; measured, cause not found: not the
-threading layer, the thread count or the LLVM interleave option at the object code's emission).
-A run that compiled its loops and its resumed continuation that loaded them would then not be
-the uninterrupted run bit for bit, which the checkpoint tests require.
+Compiled code that is the same in every process, cached or not (``own_linked_copies``): numba
+links a loop's callees (the pair sums, the parallel region's gufunc) into the loop's module as
+copies that LLVM optimises again, and an object file holds those copies; in the process that
+compiled them, though, the loop calls the callees' first definitions, each compiled in its own
+module. Under the pair loops' fast-math flags the second optimisation reorders some sums, so a
+loop loaded from the cache gave answers that differed from the 13th digit on (the density
+rates and XSPH of a wedge at dx = 1 cm; measured on one state, issue 23). Every loop this module
+wraps is therefore compiled with its linked copies private to its module: the process that
+compiles it runs the code the cache stores.
+
+On by default; ``SLAMSPH_JIT_CACHE=0`` turns the cache off (each process compiles its loops; the
+answers are the same bit for bit). Where numba has no writable cache folder, the loop stays
+uncached.
 """
 
 from __future__ import annotations
@@ -31,8 +38,12 @@ import types
 from functools import lru_cache
 from pathlib import Path
 
+import llvmlite.binding as llvm
 import numpy as np
+from contextlib import contextmanager
 from numba.core.caching import FunctionCache
+from numba.core.codegen import CPUCodeLibrary
+from numba.core.compiler_lock import global_compiler_lock
 from numba.core.dispatcher import Dispatcher
 
 _PACKAGE = Path(__file__).resolve().parent.parent
@@ -101,12 +112,55 @@ def cache_token(dispatcher: Dispatcher) -> str | None:
     return hashlib.sha256((package_source_hash() + text).encode()).hexdigest()
 
 
+def _private_linked_copies(library: CPUCodeLibrary) -> None:
+    """Make the copies of other libraries' functions linked into ``library``'s module
+    (linkonce_odr, numba's linkage for them) private to it, before its module is optimised."""
+    for fn in library._final_module.functions:
+        if not fn.is_declaration and fn.linkage == llvm.Linkage.linkonce_odr:
+            fn.linkage = llvm.Linkage.internal
+
+
+@contextmanager
+def own_linked_copies():
+    """While the block runs, each library numba finalises calls its own, linked copies of its
+    callees, the code its object file holds (module docstring), not their first definitions in
+    the process. Under numba's compiler lock: no other thread compiles meanwhile."""
+    optimise = CPUCodeLibrary._optimize_final_module
+
+    def private_then_optimise(library):
+        _private_linked_copies(library)
+        optimise(library)
+
+    with global_compiler_lock:
+        CPUCodeLibrary._optimize_final_module = private_then_optimise
+        try:
+            yield
+        finally:
+            CPUCodeLibrary._optimize_final_module = optimise
+
+
+def cache_enabled() -> bool:
+    """Whether the factory-built loops use numba's disk cache (``SLAMSPH_JIT_CACHE``, default 1)."""
+    return os.environ.get("SLAMSPH_JIT_CACHE", "1") != "0"
+
+
 def cached(dispatcher: Dispatcher) -> Dispatcher:
-    """``dispatcher`` with numba's on-disk cache under a process-independent key (see the
-    module's docstring); unchanged when no key can be made or unless ``SLAMSPH_JIT_CACHE=1``."""
-    if os.environ.get("SLAMSPH_JIT_CACHE", "0") != "1":
+    """``dispatcher``, compiled with its own linked copies (``own_linked_copies``) and with
+    numba's on-disk cache under a process-independent key (see the module's docstring); no cache
+    where no key can be made, numba finds no writable cache folder, or ``SLAMSPH_JIT_CACHE=0``."""
+    compile_signature = dispatcher.compile
+
+    def compile_own(sig):
+        with own_linked_copies():
+            return compile_signature(sig)
+
+    dispatcher.compile = compile_own
+    if not cache_enabled():
         return dispatcher
     token = cache_token(dispatcher)
     if token is not None:
-        dispatcher._cache = StableKeyCache(dispatcher.py_func, token)
+        try:
+            dispatcher._cache = StableKeyCache(dispatcher.py_func, token)
+        except RuntimeError:  # numba: no locator (no writable folder for this source file)
+            pass
     return dispatcher
