@@ -171,8 +171,10 @@ def step_memo(sim, name: str, compute, *, key=None):
 
 
 def body_force_now(sim) -> tuple[float, float]:
-    """``sim.body_force()``, once per step for the measurements that read it (force, motion)."""
-    return step_memo(sim, "body_force", sim.body_force)
+    """``sim.body_force()``, once per step for the measurements that read it (force, motion):
+    the sum of the body loads, which one pass over the particles gathers with it
+    (``body_loads``; the same sum in the same order, the same bits)."""
+    return body_loads(sim).force
 
 
 def body_moment_now(sim, cx: float, cy: float) -> float:
@@ -257,42 +259,53 @@ class BodyLoads:
     y: np.ndarray
     fx: np.ndarray
     fy: np.ndarray
+    #: their sum, (Fx, Fy) on the bodies: ``Simulation.body_force``'s, bit for bit
+    force: tuple[float, float]
 
 
 def body_loads(sim) -> BodyLoads:
     """The reactions -m_i fb_i of the real fluid particles with a body share fb_i (module
-    docstring); computed once per step of ``sim`` (``step_memo``)."""
+    docstring) and their sum; computed once per step of ``sim`` (``step_memo``)."""
     return step_memo(sim, "loads", lambda: _body_loads(sim))
 
 
 def _body_loads(sim) -> BodyLoads:
     n = sim.n_real
     p, w = sim.particles, sim.work
-    x, y, fx, fy = _gather_loads(p.x[:n], p.y[:n], p.m[:n], p.kind[:n], w.fbx[:n], w.fby[:n])
-    return BodyLoads(x, y, fx, fy)
+    x, y, fx, fy, fx_sum, fy_sum = _gather_loads(p.x[:n], p.y[:n], p.m[:n], p.kind[:n], w.fbx[:n],
+                                                 w.fby[:n])
+    return BodyLoads(x, y, fx, fy, (fx_sum, fy_sum))
 
 
 @njit(cache=True)
 def _gather_loads(x, y, m, kind, fbx, fby):
-    """(x, y, -m fbx, -m fby) of the FLUID particles with a body share, in one pass (one
-    thread: called every step, issue 23)."""
+    """(x, y, -m fbx, -m fby) of the FLUID particles with a body share, and the sums of the
+    last two, in one pass over the particles (one thread: called every step, issue 23). The
+    sums are ``simulation._body_force``'s, in its order: the particles left out add zeros."""
+    picked = np.empty(x.size, np.int64)
     count = 0
+    sx = 0.0
+    sy = 0.0
     for i in range(x.size):
-        if kind[i] == FLUID and (fbx[i] != 0.0 or fby[i] != 0.0):
-            count += 1
+        if kind[i] == FLUID:
+            ax = fbx[i]
+            ay = fby[i]
+            if ax != 0.0 or ay != 0.0:
+                picked[count] = i
+                count += 1
+                sx -= m[i] * ax
+                sy -= m[i] * ay
     ox = np.empty(count)
     oy = np.empty(count)
     ofx = np.empty(count)
     ofy = np.empty(count)
-    k = 0
-    for i in range(x.size):
-        if kind[i] == FLUID and (fbx[i] != 0.0 or fby[i] != 0.0):
-            ox[k] = x[i]
-            oy[k] = y[i]
-            ofx[k] = -m[i] * fbx[i]
-            ofy[k] = -m[i] * fby[i]
-            k += 1
-    return ox, oy, ofx, ofy
+    for k in range(count):
+        i = picked[k]
+        ox[k] = x[i]
+        oy[k] = y[i]
+        ofx[k] = -m[i] * fbx[i]
+        ofy[k] = -m[i] * fby[i]
+    return ox, oy, ofx, ofy, sx, sy
 
 
 @njit(inline="always", cache=True)

@@ -130,3 +130,24 @@ def test_each_load_goes_to_the_nearest_side_only():
     assert np.trapezoid(pl, s) == pytest.approx(3 * f * s_load.size, rel=1e-3)
     mid = (s > 0.125) & (s < 0.175)  # a kernel support (5.2 cm) from the loads' ends
     assert np.allclose(pr[mid], f / DX, rtol=0.02) and np.allclose(pl[mid], 3 * f / DX, rtol=0.02)
+
+
+def test_the_gathered_loads_sum_to_the_body_force_bit_for_bit():
+    """``surface.body_force_now`` (the sum of the loads, gathered in one pass) is
+    ``Simulation.body_force``, bit for bit, on a wedge after impact; the loads are those of the
+    FLUID particles with a body share, in their order."""
+    from slamsph.bench import case_simulation
+    from slamsph.cases import WedgeEntry
+
+    sim = case_simulation(WedgeEntry(dx=0.01, symmetric=True).validate(), steps=200)
+    fx, fy = sim.body_force()
+    assert fy > 0.0  # the water pushes the wedge up
+    assert surface.body_force_now(sim) == (fx, fy)
+    n = sim.n_real
+    p, w = sim.particles, sim.work
+    picked = (p.kind[:n] == FLUID) & ((w.fbx[:n] != 0.0) | (w.fby[:n] != 0.0))
+    loads = surface.body_loads(sim)
+    assert 0 < loads.x.size == picked.sum()
+    assert np.array_equal(loads.x, p.x[:n][picked]) and np.array_equal(loads.y, p.y[:n][picked])
+    assert np.array_equal(loads.fx, -p.m[:n][picked] * w.fbx[:n][picked])
+    assert np.array_equal(loads.fy, -p.m[:n][picked] * w.fby[:n][picked])

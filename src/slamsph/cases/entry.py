@@ -393,13 +393,14 @@ class BodyMotionRecord:
         m = sim.bodies.bodies[0].motion
         if getattr(m, "free", False):
             a, fx, fz, mz = -m.ay, m.fx, m.fy, m.mz
-            if not m.rolls:
+            if not m.rolls and not c.symmetric:
                 mz = body_moment_now(sim, *c.cog_now(sim))
         else:
             a = -m.acceleration(sim.t)[1]
             fx, fz = body_force_now(sim)
             fz *= 2.0 if c.symmetric else 1.0
-            mz = body_moment_now(sim, *c.cog_now(sim))
+            # a half-domain run writes no moment (its row below has no Mz)
+            mz = math.nan if c.symmetric else body_moment_now(sim, *c.cog_now(sim))
         row = [y, c.depth - y, -v, a, fz]
         if not c.symmetric:
             row += [x, u, math.degrees(c.angle_now(sim)),
