@@ -35,12 +35,12 @@ from __future__ import annotations
 import hashlib
 import os
 import types
+from contextlib import contextmanager
 from functools import lru_cache
 from pathlib import Path
 
 import llvmlite.binding as llvm
 import numpy as np
-from contextlib import contextmanager
 from numba.core.caching import FunctionCache
 from numba.core.codegen import CPUCodeLibrary
 from numba.core.compiler_lock import global_compiler_lock
