@@ -107,15 +107,11 @@ def test_wall_normals_of_the_built_geometry():
     radial = np.column_stack([c.x - cx, c.y - cy])
     radial /= np.linalg.norm(radial, axis=1)[:, None]
     assert np.min(radial[:, 0] * c.nx + radial[:, 1] * c.ny) > 0.99
-    # in chunks the same as at once
-    whole = nearest_surface_normals(c.x, c.y, cx + 0.1 * np.cos(np.linspace(0, 6, 50)),
-                                    cy + 0.1 * np.sin(np.linspace(0, 6, 50)),
-                                    cx + 0.1 * np.cos(np.linspace(0.12, 6.12, 50)),
-                                    cy + 0.1 * np.sin(np.linspace(0.12, 6.12, 50)))
-    chunked = nearest_surface_normals(c.x, c.y, cx + 0.1 * np.cos(np.linspace(0, 6, 50)),
-                                      cy + 0.1 * np.sin(np.linspace(0, 6, 50)),
-                                      cx + 0.1 * np.cos(np.linspace(0.12, 6.12, 50)),
-                                      cy + 0.1 * np.sin(np.linspace(0.12, 6.12, 50)), block=500)
+    # in chunks the same as at once (50 segments of a ring)
+    a, b = np.linspace(0, 6, 50), np.linspace(0.12, 6.12, 50)
+    ring = (cx + 0.1 * np.cos(a), cy + 0.1 * np.sin(a), cx + 0.1 * np.cos(b), cy + 0.1 * np.sin(b))
+    whole = nearest_surface_normals(c.x, c.y, *ring)
+    chunked = nearest_surface_normals(c.x, c.y, *ring, block=500)
     assert np.array_equal(whole[0], chunked[0]) and np.array_equal(whole[1], chunked[1])
     # a point on a segment has no direction
     nx, ny = nearest_surface_normals([0.5], [0.0], [0.0], [0.0], [1.0], [0.0])

@@ -139,6 +139,21 @@ def own_linked_copies():
             CPUCodeLibrary._optimize_final_module = optimise
 
 
+def compile_within(dispatcher: Dispatcher, context) -> Dispatcher:
+    """``dispatcher``, made to compile every signature (and the njit functions compiled with it)
+    inside ``context()``, a context manager: numba has no per-function compile options, so the
+    ``compile`` method of this one object, which a call with new argument types goes through,
+    is wrapped."""
+    compile_signature = dispatcher.compile
+
+    def compile_in_context(sig):
+        with context():
+            return compile_signature(sig)
+
+    dispatcher.compile = compile_in_context
+    return dispatcher
+
+
 def cache_enabled() -> bool:
     """Whether the factory-built loops use numba's disk cache (``SLAMSPH_JIT_CACHE``, default 1)."""
     return os.environ.get("SLAMSPH_JIT_CACHE", "1") != "0"
@@ -148,13 +163,7 @@ def cached(dispatcher: Dispatcher) -> Dispatcher:
     """``dispatcher``, compiled with its own linked copies (``own_linked_copies``) and with
     numba's on-disk cache under a process-independent key (see the module's docstring); no cache
     where no key can be made, numba finds no writable cache folder, or ``SLAMSPH_JIT_CACHE=0``."""
-    compile_signature = dispatcher.compile
-
-    def compile_own(sig):
-        with own_linked_copies():
-            return compile_signature(sig)
-
-    dispatcher.compile = compile_own
+    compile_within(dispatcher, own_linked_copies)
     if not cache_enabled():
         return dispatcher
     token = cache_token(dispatcher)

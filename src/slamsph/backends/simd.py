@@ -20,6 +20,8 @@ import llvmlite.binding as llvm
 from numba.core import types
 from numba.extending import intrinsic
 
+from .jit_cache import compile_within
+
 
 def _bitcast_to(target):
     """Code generator of an LLVM bitcast of the one argument to ``target`` (same width)."""
@@ -66,14 +68,6 @@ def vector_interleave(count: int):
 
 def compiled_with_interleave(dispatcher, count: int = PAIR_INTERLEAVE):
     """``dispatcher`` (a numba njit function), made to compile every signature (and the njit
-    functions it calls that are compiled with it) with the interleave count ``count``: numba
-    has no per-function setting, so its ``compile`` method, which a call with new argument
-    types goes through, is wrapped for this one object."""
-    compile_signature = dispatcher.compile
-
-    def compile_with_interleave(sig):
-        with vector_interleave(count):
-            return compile_signature(sig)
-
-    dispatcher.compile = compile_with_interleave
-    return dispatcher
+    functions it calls that are compiled with it) with the interleave count ``count``
+    (``jit_cache.compile_within``: numba has no per-function setting)."""
+    return compile_within(dispatcher, lambda: vector_interleave(count))

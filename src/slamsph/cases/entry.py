@@ -391,18 +391,16 @@ class BodyMotionRecord:
         c = self.case
         x, y, u, v = c.kinematics(sim)
         m = sim.bodies.bodies[0].motion
-        if getattr(m, "free", False):
-            a, fx, fz, mz = -m.ay, m.fx, m.fy, m.mz
-            if not m.rolls and not c.symmetric:
-                mz = body_moment_now(sim, *c.cog_now(sim))
+        free = getattr(m, "free", False)
+        if free:
+            a, fx, fz = -m.ay, m.fx, m.fy
         else:
             a = -m.acceleration(sim.t)[1]
             fx, fz = body_force_now(sim)
             fz *= 2.0 if c.symmetric else 1.0
-            # a half-domain run writes no moment (its row below has no Mz)
-            mz = math.nan if c.symmetric else body_moment_now(sim, *c.cog_now(sim))
         row = [y, c.depth - y, -v, a, fz]
-        if not c.symmetric:
+        if not c.symmetric:  # the moment only where the row has it (a half-domain run has none)
+            mz = m.mz if free and m.rolls else body_moment_now(sim, *c.cog_now(sim))
             row += [x, u, math.degrees(c.angle_now(sim)),
                     math.degrees(m.angular_velocity(sim.t)), fx, mz]
         return row
