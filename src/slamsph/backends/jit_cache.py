@@ -139,17 +139,19 @@ def own_linked_copies():
             CPUCodeLibrary._optimize_final_module = optimise
 
 
-def compile_within(dispatcher: Dispatcher, context) -> Dispatcher:
+def compile_within(dispatcher: Dispatcher, context, *, name: str) -> Dispatcher:
     """``dispatcher``, made to compile every signature (and the njit functions compiled with it)
     inside ``context()``, a context manager: numba has no per-function compile options, so the
     ``compile`` method of this one object, which a call with new argument types goes through,
-    is wrapped."""
+    is wrapped, by a function called ``name`` (which says, on the dispatcher, which wrapper is
+    outermost)."""
     compile_signature = dispatcher.compile
 
     def compile_in_context(sig):
         with context():
             return compile_signature(sig)
 
+    compile_in_context.__name__ = compile_in_context.__qualname__ = name
     dispatcher.compile = compile_in_context
     return dispatcher
 
@@ -163,7 +165,7 @@ def cached(dispatcher: Dispatcher) -> Dispatcher:
     """``dispatcher``, compiled with its own linked copies (``own_linked_copies``) and with
     numba's on-disk cache under a process-independent key (see the module's docstring); no cache
     where no key can be made, numba finds no writable cache folder, or ``SLAMSPH_JIT_CACHE=0``."""
-    compile_within(dispatcher, own_linked_copies)
+    compile_within(dispatcher, own_linked_copies, name="compile_with_own_linked_copies")
     if not cache_enabled():
         return dispatcher
     token = cache_token(dispatcher)

@@ -70,4 +70,4 @@ def compiled_with_interleave(dispatcher, count: int = PAIR_INTERLEAVE):
     """``dispatcher`` (a numba njit function), made to compile every signature (and the njit
     functions it calls that are compiled with it) with the interleave count ``count``
     (``jit_cache.compile_within``: numba has no per-function setting)."""
-    return compile_within(dispatcher, lambda: vector_interleave(count))
+    return compile_within(dispatcher, lambda: vector_interleave(count), name="compile_with_interleave")
