@@ -1,6 +1,7 @@
 """Unit checks of the validation metrics on synthetic data with known answers (no simulation),
 and of the plan (output times, particle counts of the seed's resolutions)."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -218,11 +219,14 @@ def test_plan_contents():
         for tag, _, keys in plan.ladder:
             assert set(keys) == {30.0, 45.0}
             assert all(plan.runs[k].case.scheme == rungs[tag] for k in keys.values())
-        assert {t for t, _, _ in plan.ladder} >= {"seed", "fourtakas", "default"}
+        assert {t for t, _, _ in plan.ladder} >= {"seed", "fourtakas", "default", "default_g0"}
         for items in plan.default_res.values():
             dxs = [dx for dx, _ in items]
             assert len(dxs) >= 2 and all(abs(a / b - 2) < 1e-9 for a, b in zip(dxs, dxs[1:]))
-            assert all(plan.runs[k].case.scheme == DEFAULT_SCHEME for _, k in items)
+            # the targets' conditions: the default scheme without gravity, as the similarity solution
+            assert all(plan.runs[k].case.scheme == dataclasses.replace(DEFAULT_SCHEME, gravity=0.0)
+                       for _, k in items)
+            assert items[1][1] in {k for t, _, ks in plan.ladder if t == "default_g0" for k in ks.values()}
         assert [w for w, _ in plan.still_water] == ["dynamic", "adami"]
         assert all(plan.runs[k].case.scheme.wall == w for w, k in plan.still_water)
         assert {(kind, tag) for kind, tag, _ in plan.dam_break_default} == {

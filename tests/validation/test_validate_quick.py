@@ -71,9 +71,13 @@ def test_report_and_metrics_exist(quick):
                 "dam_break_sens.shifting.front_max_rel_error", "wedge30_sens.adami.probe_s0.02.noise_over_cpmax",
                 "dam_break_sens.adami_fourtakas.front_max_rel_error", "drop30.speed_loss_rel_error",
                 "drop30.speed_loss_rel_error_vs_wagner", "wedge45_candidate.cp_max_rel_error_abs_mean",
-                "ladder.default.wedge45.rms_cp_error_over_cpmax_mean", "ladder.seed.wedge30.probe_s0.02.noise_over_cpmax"):
+                "ladder.default.wedge45.rms_cp_error_over_cpmax_mean",
+                "ladder.default_g0.wedge30.cs_after_4ms_rel_error", "ladder.seed.wedge30.probe_s0.02.noise_over_cpmax"):
         assert key in m["metrics"], key
     assert set(m["targets"]) >= {"wedge30.cp_max_rel_error", "wedge45.cs_rel_error"}
+    # issue 19's targets are read on the default scheme without gravity, as the similarity solution
+    issue19 = [k for k in m["targets"] if k.startswith("ladder.")]
+    assert issue19 and all(k.startswith("ladder.default_g0.") for k in issue19)
     runs = [k for k in m["metrics"] if k.startswith("run.") and k.endswith(".particles")]
     # 17 + the 9 scheme options on the dam break (the baseline is shared) + the candidate-default
     # wedges (at 14 mm in quick mode; the 30 deg one is the sensitivity study's Fourtakas run)
@@ -81,8 +85,9 @@ def test_report_and_metrics_exist(quick):
     # wedges (its seed rung is the wedge30/45 runs), the default scheme at 14 mm and on the
     # cylinder, still water with each wall, MARIN and Buchner with the previous and the default
     # scheme = 40; + issue 22's asymmetric section at 14 mm: the two heeled wedges (vertical and
-    # oblique), the free roll drop and the water exit = 44
-    assert len(runs) == 40 + 4
+    # oblique), the free roll drop and the water exit = 44; + the default without gravity on both
+    # wedges (the targets' rung; the 14 mm point of the refinement is gravity-free too) = 46
+    assert len(runs) == 40 + 4 + 2
 
 
 def test_coarse_metrics_within_loose_bounds(quick):
@@ -94,11 +99,12 @@ def test_coarse_metrics_within_loose_bounds(quick):
         assert m[f"wedge{b}.rms_cp_error_over_cpmax_mean"] < 1.0
         assert -0.5 < m[f"wedge{b}.cp_max_rel_error_mean"] < 1.5
         assert abs(m[f"wedge{b}.wetted_rel_error"]) < 0.5
-        d = f"ladder.default.wedge{b}."
-        assert m[d + "rms_cp_error_over_cpmax_mean"] < 0.4
-        assert abs(m[d + "cp_max_rel_error_mean"]) < 0.4
-        assert abs(m[d + "cp_max_rel_error"]) < 0.7
-        assert abs(m[d + "cs_after_4ms_rel_error"]) < 0.4
+        for rung in ("default", "default_g0"):
+            d = f"ladder.{rung}.wedge{b}."
+            assert m[d + "rms_cp_error_over_cpmax_mean"] < 0.4
+            assert abs(m[d + "cp_max_rel_error_mean"]) < 0.4
+            assert abs(m[d + "cp_max_rel_error"]) < 0.7
+            assert abs(m[d + "cs_after_4ms_rel_error"]) < 0.4
     assert m["dam_break_martin_moyce.front_ko_mps.max_rel_error"] < 0.10
     assert 0.0 < m["dam_break_martin_moyce.front_mm2.25in.mean_rel_error"] < 0.30
     assert m["dam_break_marin.gauge_x2.638.rms_error_over_H"] < 0.05

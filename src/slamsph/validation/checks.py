@@ -134,7 +134,7 @@ def checks_section(d, plan, flat, records, figures=None) -> None:
 
     RES_METRICS = M.RESOLUTION_METRICS
     if plan.default_res:
-        d.h(3, "The default scheme refined (issue 19: every error must fall)")
+        d.h(3, "The default scheme without gravity refined (issue 19: every error must fall)")
         for beta, items in plan.default_res.items():
             p = f"default_wedge{beta:g}_res"
             header = ["metric"] + [f"dx = {dx * 1000:g} mm" for dx, _ in items] + [
@@ -150,7 +150,7 @@ def checks_section(d, plan, flat, records, figures=None) -> None:
                 spans = ", ".join(f"{lo:.0f}-{hi:.0f} (dx = {dx * 1000:g} mm)" for dx, (lo, hi) in
                                   _comparison_penetrations(plan, items))
                 d.p("The same runs against the penetration in particle spacings, V tau / dx. The wedge at "
-                    "constant speed without gravity has no length scale but dx: where the runs of the "
+                    "constant speed without gravity (these runs have none) has no length scale but dx: where the runs of the "
                     "resolutions lie on each other, a run's departure from similarity is a function of "
                     "V tau / dx alone, and a finer dx moves the fixed comparison times further along that "
                     f"curve. The comparison snapshots lie at V tau / dx = {spans}.")
@@ -226,7 +226,7 @@ def fig_root_region(fig_dir, plan, records, theories, beta):
         d = read_csv(f)
         vt = case.velocity * (t - case.impact_time())
         ax.plot((d["x"] - case.x_centre) / vt, (d["y"] - case.depth) / vt, ".", ms=2.5, color=f"C{k}",
-                label=f"slamsph default scheme, dx = {dx * 1000:g} mm ({vt / dx:.0f} dx per V tau)")
+                label=f"slamsph default scheme without gravity, dx = {dx * 1000:g} mm ({vt / dx:.0f} dx per V tau)")
     zr = theories[beta]["zeta_spray_root"]
     ax.set_xlim(0.6 * zr / math.tan(b), 1.6 * zr / math.tan(b))
     ax.set_ylim(-0.4, 1.2 * (zr - 1.0) + 0.5)
@@ -333,7 +333,7 @@ def fig_penetration_scaling(fig_dir, plan, records, theories, beta):
     ax_r.set_ylim(0.6, 1.4)
     ax_cp.legend(fontsize=8)
     ax_r.set_xlabel("penetration V tau / dx (particle spacings)")
-    ax_cp.set_title(f"wedge {beta:g} deg, default scheme, against the penetration in particle spacings "
+    ax_cp.set_title(f"wedge {beta:g} deg, default scheme without gravity, against the penetration in particle spacings "
                     f"(dotted: the targets of issue 19)\ncp_max: {th['cp_max_source'].split(', via')[0]}; force, root: "
                     "slamsph.theory.similarity", fontsize=8)
     return _save(fig, fig_dir / f"penetration_wedge{beta:g}.png")

@@ -15,7 +15,7 @@ import math
 from dataclasses import dataclass
 
 from .document import _pct
-from .options import DEFAULT_LABEL, LADDER
+from .options import LADDER, TARGET_LABEL, TARGET_TAG
 
 #: the ladder's columns: (flat key of a wedge run, label, format)
 LADDER_METRICS = [
@@ -49,7 +49,7 @@ def pressure_targets(angles) -> list[Target]:
     """The targets of issue 19 on the default scheme's runs at the main resolution."""
     out = []
     for beta in angles:
-        p = f"ladder.default.wedge{beta:g}"
+        p = f"ladder.{TARGET_TAG}.wedge{beta:g}"
         ref = "the published 6.927 (Zhao & Faltinsen 1993)" if beta == 30 else "slamsph.theory.similarity"
         out += [
             Target(f"{p}.cp_max_rel_error_abs_mean", 0.03,
@@ -78,7 +78,7 @@ def add_ladder(plan, *, dx: float, dx_tag: str, wedge_case, angles=(30.0, 45.0),
     seed's main runs) reuses them. Quick mode runs three rungs only: the seed, the previous
     default and the default."""
     for rung in LADDER:
-        if quick and rung.tag not in ("seed", "fourtakas", "default"):  # default_fluid: full mode only
+        if quick and rung.tag not in ("seed", "fourtakas", "default", TARGET_TAG):  # the rest: full mode only
             continue
         keys = {}
         for beta in angles:
@@ -131,7 +131,12 @@ def ladder_section(d, plan, flat, records, figures, target_rows) -> None:
         "the face, as they were measured (slamsph.surface); the rung 'default scheme, fluid read-out' "
         "separates the read-out from the scheme.")
     if target_rows:
-        d.h(3, f"Targets of issue 19 for the default scheme ({DEFAULT_LABEL})")
+        d.p("The targets are read on the default scheme without gravity: the similarity solution has none. "
+            "With gravity the buoyancy of the displaced water, rho g A, adds 1-3% of the theory's force "
+            "Cs rho V^3 tau at 45 deg over the comparison span, and the hydrostatic rho g (depth) to the face "
+            "pressure near the apex (cp 0.1-0.2 at the later times); the rung 'default' beside it is the same "
+            "scheme with gravity, as a user's run of the seed's case has it.")
+        d.h(3, f"Targets of issue 19 for the default scheme ({TARGET_LABEL})")
         d.table(["metric", "value", "target", "status", "what"], target_rows)
     for beta in angles:
         header = ["scheme"] + [label for _, label, _ in LADDER_METRICS]

@@ -40,6 +40,8 @@ class Rung:
     readout: str = FLUID_READOUT
 
 
+#: the ladder's rung on which the targets of issue 19 are read (``validation.ladder``)
+TARGET_TAG = "default_g0"
 #: the package's default read-out of the pressure on a body (``slamsph.surface``)
 DEFAULT_READOUT = WedgeEntry.pressure_readout
 #: the body-pressure ladder (issue 19): the seed, the previous default, each new option and
@@ -49,6 +51,11 @@ LADDER = (
     Rung("fourtakas", "previous default: Fourtakas diffusion", PREVIOUS_DEFAULT),
     Rung("default", "default: Riemann solver (Zhang et al. 2017), dynamic boundaries, reaction read-out",
          SchemeConfig(), DEFAULT_READOUT),
+    # the similarity solution has no gravity: with it, the buoyancy of the displaced water adds 2-3%
+    # to the 45 deg force over the comparison span (rho g A against Cs rho V^3 tau), and rho g y to
+    # the face pressure. The targets of issue 19 are read on this rung, the theory's conditions
+    Rung(TARGET_TAG, "default scheme without gravity (the similarity solution's conditions: the targets)",
+         dataclasses.replace(SchemeConfig(), gravity=0.0), DEFAULT_READOUT),
     Rung("default_fluid", "default scheme, fluid read-out (the default before the reaction read-out)",
          SchemeConfig()),
     Rung("riemann_wall_normal", "default scheme, Riemann dissipation along the wall normal at walls "
@@ -74,6 +81,11 @@ LADDER = (
 DEFAULT_LABEL = next(r.label for r in LADDER if r.tag == "default")
 #: the package default scheme (the ladder's rung 'default')
 DEFAULT_SCHEME = next(r.scheme for r in LADDER if r.tag == "default")
+#: the default scheme in the similarity solution's conditions (no gravity): the targets' rung and
+#: its refinement
+TARGET_SCHEME = next(r.scheme for r in LADDER if r.tag == TARGET_TAG)
+TARGET_LABEL = next(r.label for r in LADDER if r.tag == TARGET_TAG)
+assert dataclasses.replace(TARGET_SCHEME, gravity=DEFAULT_SCHEME.gravity) == DEFAULT_SCHEME
 
 
 def scheme_label(scheme: SchemeConfig) -> str:

@@ -239,15 +239,15 @@ def add_pressure_study(plan: Plan, m: dict) -> None:
     and Buchner dam breaks with the previous and the new default."""
     from ..cases import StillWater
     from .ladder import add_ladder
-    from .options import DEFAULT_READOUT, DEFAULT_SCHEME, PREVIOUS_DEFAULT
+    from .options import DEFAULT_READOUT, DEFAULT_SCHEME, PREVIOUS_DEFAULT, TARGET_SCHEME
 
     quick = plan.mode == "quick"
     add_ladder(plan, dx=m["ladder_dx"], dx_tag=_dx_tag(m["ladder_dx"]), wedge_case=wedge_case, quick=quick)
     for beta in m["default_res_angles"]:
         plan.default_res[beta] = [
-            (dx, plan.add(f"default_wedge{beta:g}_dx{_dx_tag(dx)}",
-                          wedge_case(beta, dx, scheme=DEFAULT_SCHEME, pressure_readout=DEFAULT_READOUT),
-                          f"wedge {beta:g} deg, dx = {dx * 1000:g} mm, default scheme"))
+            (dx, plan.add(f"default_g0_wedge{beta:g}_dx{_dx_tag(dx)}",
+                          wedge_case(beta, dx, scheme=TARGET_SCHEME, pressure_readout=DEFAULT_READOUT),
+                          f"wedge {beta:g} deg, dx = {dx * 1000:g} mm, default scheme without gravity"))
             for dx in m["default_res_dx"]]
     for dx in m["cyl_dx"]:
         case = dataclasses.replace(cylinder_case(dx), scheme=DEFAULT_SCHEME)
