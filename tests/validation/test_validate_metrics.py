@@ -314,3 +314,20 @@ def test_snapshot_errors_by_penetration_and_their_figure(tmp_path, th30):
     out = fig_penetration_scaling(tmp_path / "fig", plan, records, {30.0: th30}, 30.0)
     assert out is not None and (tmp_path / "fig" / "penetration_wedge30.png").stat().st_size > 10_000
     assert fig_penetration_scaling(tmp_path / "fig", plan, {}, {30.0: th30}, 30.0) is None  # no runs
+
+
+def test_cylinder_tank_keeps_the_echo_out_of_the_window():
+    """The impact's pressure wave travels at c0 to the tank's side walls and floor and back: in
+    the validation's cylinder tank it returns after the Campbell & Weynberg window ends
+    (s/D = CS_WINDOW[1]), at every resolution (``plan.echo_free_half_width``)."""
+    from slamsph.signals import CS_WINDOW
+
+    assert P.echo_free_half_width(60.0, 0.04) == 1.3  # 1.05 x 60 x 0.04 / 2 = 1.26, to 5 cm
+    assert P.echo_free_half_width(10.0, 0.01) == 0.5  # never smaller than the seed's tank
+    for dx in (0.01, 0.004, 0.002):
+        c = P.cylinder_case(dx)
+        window = CS_WINDOW[1] * 2.0 * c.radius / c.velocity  # s after the impact
+        c0 = c.speed_of_sound()
+        assert 2.0 * c.depth / c0 > window and 2.0 * (0.5 * c.tank_width) / c0 > window
+        assert c.tank_height - c.depth == pytest.approx(P.CYLINDER_HEADROOM)
+        c.validate()

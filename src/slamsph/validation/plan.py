@@ -22,6 +22,7 @@ import math
 from dataclasses import dataclass, field
 
 from ..cases import DamBreak, SectionEntry, WedgeEntry
+from ..signals import CS_WINDOW
 from ..config import SchemeConfig
 from ..theory.similarity import DEFAULT_RESOLUTION
 from .options import CANDIDATE_LABEL, CANDIDATE_SCHEME, FLUID_READOUT, SEED_SCHEME
@@ -119,11 +120,39 @@ def marin_case(dx: float) -> DamBreak:
     return dataclasses.replace(c, t_end=round(min(c.t_end, t_end), 3))
 
 
+#: the water above the cylinder's keel when it is deepest in the tank (m): the tank's height is
+#: the water's depth plus this
+CYLINDER_HEADROOM = 0.3
+
+
+#: the echo's margin over the window: its front arrives 5% of the window after it ends
+ECHO_MARGIN = 1.05
+
+
+def echo_free_half_width(c0: float, t_window: float) -> float:
+    """The tank's half-width and depth (m, a multiple of 5 cm, at least 0.5 m) that keep the
+    impact's pressure wave, reflected by the side walls and the floor, away from the body until
+    ``t_window`` (s) after the impact: it travels at c0 there and back. In weakly compressible
+    SPH c0 is about 10 x the flow's speed, not water's 1480 m/s: in the 1 m x 0.5 m tank the echo
+    returned 2 x 0.5 m / 60 m/s = 17 ms after the cylinder's impact (s/D = 0.17) and put bumps of
+    +50-100% on Cs at s/D = 0.17, 0.24 and 0.4 (dx = 4 mm, default scheme; gone in a tank 3 m x
+    1.5 m deep, where the mean error against Campbell & Weynberg over s/D = 0.05-0.4 fell from
+    +48% to +38%)."""
+    reach = ECHO_MARGIN * 0.5 * c0 * t_window
+    return max(0.5, round(math.ceil(reach / 0.05 - 1e-9) * 0.05, 2))
+
+
 def cylinder_case(dx: float) -> SectionEntry:
     """Circular cylinder, D = 0.2 m, entering at a constant 2 m/s (half domain), until the keel is
-    0.45 D deep: Cs(s/D) against Campbell & Weynberg (1980) (``slamsph.theory.cylinder``)."""
+    0.45 D deep: Cs(s/D) against Campbell & Weynberg (1980) (``slamsph.theory.cylinder``), over
+    s/D <= CS_WINDOW[1] free of the tank's acoustic echo (``echo_free_half_width``)."""
     c = SectionEntry(shape="cylinder", radius=0.1, dx=dx, symmetric=True, velocity=2.0, gap=0.01,
                      scheme=SEED_SCHEME, pressure_readout=FLUID_READOUT)
+    c0 = c.speed_of_sound()
+    half = echo_free_half_width(c0, CS_WINDOW[1] * 2.0 * c.radius / c.velocity)
+    c = dataclasses.replace(c, tank_width=2.0 * half, depth=half, tank_height=half + CYLINDER_HEADROOM)
+    if c.speed_of_sound() != c0:  # c0 = mach_factor x max(speed, sqrt(g depth)): the speed's here
+        raise ValueError("the cylinder's c0 depends on its tank's depth")
     return dataclasses.replace(c, t_end=_r4(c.impact_time() + 0.45 * 0.2 / 2.0))
 
 
