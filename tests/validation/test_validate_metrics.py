@@ -322,12 +322,13 @@ def test_cylinder_tank_keeps_the_echo_out_of_the_window():
     (s/D = CS_WINDOW[1]), at every resolution (``plan.echo_free_half_width``)."""
     from slamsph.signals import CS_WINDOW
 
-    assert P.echo_free_half_width(60.0, 0.04) == 1.3  # 1.05 x 60 x 0.04 / 2 = 1.26, to 5 cm
+    assert P.echo_free_half_width(60.0, 0.04) == 1.45  # 1.2 x 60 x 0.04 / 2 = 1.44, to 5 cm
     assert P.echo_free_half_width(10.0, 0.01) == 0.5  # never smaller than the seed's tank
     for dx in (0.01, 0.004, 0.002):
         c = P.cylinder_case(dx)
         window = CS_WINDOW[1] * 2.0 * c.radius / c.velocity  # s after the impact
         c0 = c.speed_of_sound()
-        assert 2.0 * c.depth / c0 > window and 2.0 * (0.5 * c.tank_width) / c0 > window
+        # the echo's front, measured 5 ms early in a tank of 1.3 m (``ECHO_MARGIN``), still late
+        assert 2.0 * c.depth / c0 - 0.005 > window and 2.0 * (0.5 * c.tank_width) / c0 - 0.005 > window
         assert c.tank_height - c.depth == pytest.approx(P.CYLINDER_HEADROOM)
         c.validate()

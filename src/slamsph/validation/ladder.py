@@ -136,7 +136,7 @@ def ladder_section(d, plan, flat, records, figures, target_rows) -> None:
             "Cs rho V^3 tau at 45 deg over the comparison span, and the hydrostatic rho g (depth) to the face "
             "pressure near the apex (cp 0.1-0.2 at the later times); the rung 'default' beside it is the same "
             "scheme with gravity, as a user's run of the seed's case has it.")
-        d.h(3, f"Targets of issue 19 for the default scheme ({TARGET_LABEL})")
+        d.h(3, f"Targets of issue 19, read on the rung '{TARGET_LABEL}'")
         d.table(["metric", "value", "target", "status", "what"], target_rows)
     for beta in angles:
         header = ["scheme"] + [label for _, label, _ in LADDER_METRICS]

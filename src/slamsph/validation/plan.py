@@ -125,8 +125,11 @@ def marin_case(dx: float) -> DamBreak:
 CYLINDER_HEADROOM = 0.3
 
 
-#: the echo's margin over the window: its front arrives 5% of the window after it ends
-ECHO_MARGIN = 1.05
+#: the echo's margin over the window: the tank's half-width and depth are this times c0 x the
+#: window / 2. The echo comes back earlier than 2 x depth / c0: the keel has gone s deeper and
+#: the pulse has a width (in the 2.6 m x 1.3 m tank it reached Cs 38 ms after the impact, where
+#: 2 x 1.3 m / 60 m/s = 43 ms; dx = 4 mm)
+ECHO_MARGIN = 1.2
 
 
 def echo_free_half_width(c0: float, t_window: float) -> float:
