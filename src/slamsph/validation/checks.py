@@ -164,8 +164,13 @@ def checks_section(d, plan, flat, records, figures=None) -> None:
                 for dx, _ in plan.cylinder_default]
         d.h(3, "Cylinder with the default scheme (target: Cs within 15% of Campbell & Weynberg 1980, "
                "as in DNV-RP-C205, over s/D = 0.05-0.4)")
+        tank = plan.runs[plan.cylinder_default[0][1]].case
         d.p("Cs averaged over 1 ms (the force, not a pressure sample); the target holds where the RMS of "
-            "its relative error over the window is within 15%.")
+            "its relative error over the window is within 15%. The tank is "
+            f"{tank.tank_width:g} m wide and {tank.depth:g} m deep, so that the impact's pressure wave, "
+            "which travels at c0, comes back from the side walls and the floor after the window "
+            "(validation.plan.echo_free_half_width; in the 1 m x 0.5 m tank a section case has by default, its echo put bumps of "
+            "+50-100% on Cs from s/D = 0.17).")
         d.table(["dx", "mean Cs", "mean rel. error vs C&W", "RMS rel. error vs C&W", "target"], rows)
     if plan.still_water:
         rows = [[wall, _pct(flat.get(f"still_water_{wall}.field_rms_rel_error_end")),

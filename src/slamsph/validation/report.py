@@ -422,7 +422,10 @@ def build_doc(plan, records, flat, theories, figures, target_rows, meta, *, pres
     dam_break_section(d, plan, records, flat, figures)
 
     d.h(2, "Cylinder entry (issue 9)")
-    d.p("Circular cylinder, D = 0.2 m, entering calm water at a constant 2 m/s (half domain with a mirror plane). "
+    tank = plan.runs[plan.cylinder[0][1]].case if plan.cylinder else None
+    d.p("Circular cylinder, D = 0.2 m, entering calm water at a constant 2 m/s (half domain with a mirror plane"
+        + (f", in a tank {tank.tank_width:g} m wide and {tank.depth:g} m deep, where the impact's acoustic echo "
+           "comes back after the window: validation.plan.echo_free_half_width" if tank else "") + "). "
         "Cs = F / (0.5 rho V^2 D), the force averaged over 1 ms, against the empirical fit of Campbell & Weynberg "
         "(1980), Wolfson Unit Report 440 (as quoted in DNV-RP-C205 sec. 8.3), over s/D in [0.05, 0.4]; "
         "von Karman (1929, NACA TN 321: pi at first contact) and Wagner (1932, ZAMM 12: 2 pi) are the "
