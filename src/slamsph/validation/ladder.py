@@ -72,7 +72,8 @@ def pressure_targets(angles) -> list[Target]:
     return out
 
 
-def add_ladder(plan, *, dx: float, dx_tag: str, wedge_case, angles=(30.0, 45.0), quick: bool = False) -> None:
+def add_ladder(plan, *, dx: float, dx_tag: str, wedge_case, unbounded_tank, angles=(30.0, 45.0),
+               quick: bool = False) -> None:
     """Add every rung's wedge runs at ``dx`` (named ``dx_tag`` in the keys) to the plan
     (``plan.ladder``: [(tag, label, {beta: key})]); a rung whose runs the plan already has (the
     seed's main runs) reuses them. Quick mode runs three rungs only: the seed, the previous
@@ -82,8 +83,9 @@ def add_ladder(plan, *, dx: float, dx_tag: str, wedge_case, angles=(30.0, 45.0),
             continue
         keys = {}
         for beta in angles:
+            tank = unbounded_tank(beta, rung.scheme) if rung.unbounded else {}
             keys[beta] = plan.add(f"ladder_{rung.tag}_wedge{beta:g}_dx{dx_tag}",
-                                  wedge_case(beta, dx, scheme=rung.scheme, pressure_readout=rung.readout),
+                                  wedge_case(beta, dx, scheme=rung.scheme, pressure_readout=rung.readout, **tank),
                                   f"wedge {beta:g} deg, dx = {dx * 1000:g} mm, {rung.label}")
         plan.ladder.append((rung.tag, rung.label, keys))
 

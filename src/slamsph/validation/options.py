@@ -31,13 +31,16 @@ FLUID_READOUT = "fluid"
 
 @dataclass(frozen=True)
 class Rung:
-    """A scheme of the body-pressure ladder (``validation.ladder``): tag, label, the scheme, and
-    the face-pressure read-out of its runs (``WedgeEntry.pressure_readout``)."""
+    """A scheme of the body-pressure ladder (``validation.ladder``): tag, label, the scheme, the
+    face-pressure read-out of its runs (``WedgeEntry.pressure_readout``), and whether its wedges
+    run in a tank wide and deep enough that the impact's acoustic echo comes back after the last
+    comparison time (``plan.unbounded_tank``: the similarity solution's water has no walls)."""
 
     tag: str
     label: str
     scheme: SchemeConfig
     readout: str = FLUID_READOUT
+    unbounded: bool = False
 
 
 #: the ladder's rung on which the targets of issue 19 are read (``validation.ladder``)
@@ -51,11 +54,15 @@ LADDER = (
     Rung("fourtakas", "previous default: Fourtakas diffusion", PREVIOUS_DEFAULT),
     Rung("default", "default: Riemann solver (Zhang et al. 2017), dynamic boundaries, reaction read-out",
          SchemeConfig(), DEFAULT_READOUT),
-    # the similarity solution has no gravity: with it, the buoyancy of the displaced water adds 2-3%
-    # to the 45 deg force over the comparison span (rho g A against Cs rho V^3 tau), and rho g y to
-    # the face pressure. The targets of issue 19 are read on this rung, the theory's conditions
-    Rung(TARGET_TAG, "default scheme without gravity (the similarity solution's conditions: the targets)",
-         dataclasses.replace(SchemeConfig(), gravity=0.0), DEFAULT_READOUT),
+    # the similarity solution has no gravity and no walls: with gravity, the buoyancy of the
+    # displaced water adds 1-3% to the 45 deg force over the comparison span (rho g A against
+    # Cs rho V^3 tau), and rho g y to the face pressure; in the seed's tank the impact's pressure
+    # wave, at c0, comes back from the walls and the floor before the last comparison time (+1-4%
+    # on the 30 deg force from tau = 17 ms at 3.2 mm). The targets of issue 19 are read on this
+    # rung, in the theory's conditions
+    Rung(TARGET_TAG, "default scheme without gravity, echo-free tank (the similarity solution's "
+         "conditions: the targets)", dataclasses.replace(SchemeConfig(), gravity=0.0), DEFAULT_READOUT,
+         unbounded=True),
     Rung("default_fluid", "default scheme, fluid read-out (the default before the reaction read-out)",
          SchemeConfig()),
     Rung("riemann_wall_normal", "default scheme, Riemann dissipation along the wall normal at walls "

@@ -113,6 +113,20 @@ def wedge_case(deadrise: float, dx: float, scheme: SchemeConfig | None = None, *
     return WedgeEntry(**fields)
 
 
+def unbounded_tank(deadrise: float, scheme: SchemeConfig) -> dict:
+    """The tank fields (tank_width, depth, tank_height) of a wedge in the similarity solution's
+    unbounded water: the impact's acoustic echo from the side walls and the floor comes back
+    after the last comparison snapshot (``echo_free_half_width``), with the seed's air above the
+    water. c0 does not depend on dx."""
+    c = wedge_case(deadrise, 0.01, scheme=scheme)
+    c0 = c.speed_of_sound()
+    half = echo_free_half_width(c0, max(c.distribution_times) - c.impact_time())
+    fields = dict(tank_width=2.0 * half, depth=half, tank_height=round(half + c.tank_height - c.depth, 4))
+    if dataclasses.replace(c, **fields).speed_of_sound() != c0:
+        raise ValueError("the wedge's c0 depends on its tank's depth (gravity)")
+    return fields
+
+
 def marin_case(dx: float) -> DamBreak:
     """MARIN dam break (Kleefsman et al. 2005), run until the last gauge's comparable window ends."""
     c = dataclasses.replace(DamBreak.from_preset("marin", dx=dx), scheme=SEED_SCHEME)
@@ -274,12 +288,15 @@ def add_pressure_study(plan: Plan, m: dict) -> None:
     from .options import DEFAULT_READOUT, DEFAULT_SCHEME, PREVIOUS_DEFAULT, TARGET_SCHEME
 
     quick = plan.mode == "quick"
-    add_ladder(plan, dx=m["ladder_dx"], dx_tag=_dx_tag(m["ladder_dx"]), wedge_case=wedge_case, quick=quick)
+    add_ladder(plan, dx=m["ladder_dx"], dx_tag=_dx_tag(m["ladder_dx"]), wedge_case=wedge_case,
+               unbounded_tank=unbounded_tank, quick=quick)
     for beta in m["default_res_angles"]:
         plan.default_res[beta] = [
             (dx, plan.add(f"default_g0_wedge{beta:g}_dx{_dx_tag(dx)}",
-                          wedge_case(beta, dx, scheme=TARGET_SCHEME, pressure_readout=DEFAULT_READOUT),
-                          f"wedge {beta:g} deg, dx = {dx * 1000:g} mm, default scheme without gravity"))
+                          wedge_case(beta, dx, scheme=TARGET_SCHEME, pressure_readout=DEFAULT_READOUT,
+                                     **unbounded_tank(beta, TARGET_SCHEME)),
+                          f"wedge {beta:g} deg, dx = {dx * 1000:g} mm, default scheme without gravity, "
+                          "echo-free tank"))
             for dx in m["default_res_dx"]]
     for dx in m["cyl_dx"]:
         case = dataclasses.replace(cylinder_case(dx), scheme=DEFAULT_SCHEME)
