@@ -332,3 +332,25 @@ def test_cylinder_tank_keeps_the_echo_out_of_the_window():
         assert 2.0 * c.depth / c0 - 0.005 > window and 2.0 * (0.5 * c.tank_width) / c0 - 0.005 > window
         assert c.tank_height - c.depth == pytest.approx(P.CYLINDER_HEADROOM)
         c.validate()
+
+
+def test_targets_rung_runs_without_gravity_in_an_echo_free_tank():
+    """Issue 19's targets are read in the similarity solution's conditions: no gravity, and a tank
+    whose walls and floor send the impact's echo back after the last comparison snapshot
+    (``plan.unbounded_tank``); the refinement study runs the same way."""
+    from slamsph.validation.options import LADDER, TARGET_TAG
+
+    plan = P.build_plan("full")
+    rung = next(r for r in LADDER if r.tag == TARGET_TAG)
+    assert rung.scheme.gravity == 0.0 and rung.unbounded
+    keys = next(ks for t, _, ks in plan.ladder if t == TARGET_TAG)
+    refined = {k for items in plan.default_res.values() for _, k in items}
+    for beta, key in keys.items():
+        assert key in refined  # the refinement's main point is the rung's run
+    for key in refined | set(keys.values()):
+        c = plan.runs[key].case
+        window = max(c.distribution_times) - c.impact_time()
+        c0 = c.speed_of_sound()
+        assert c.scheme.gravity == 0.0
+        assert 2.0 * c.depth / c0 - 0.005 > window and c.tank_width / c0 - 0.005 > window
+        assert c.tank_height - c.depth == pytest.approx(1.0 - 0.5)  # the seed's air above the water

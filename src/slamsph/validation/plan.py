@@ -119,12 +119,7 @@ def unbounded_tank(deadrise: float, scheme: SchemeConfig) -> dict:
     after the last comparison snapshot (``echo_free_half_width``), with the seed's air above the
     water. c0 does not depend on dx."""
     c = wedge_case(deadrise, 0.01, scheme=scheme)
-    c0 = c.speed_of_sound()
-    half = echo_free_half_width(c0, max(c.distribution_times) - c.impact_time())
-    fields = dict(tank_width=2.0 * half, depth=half, tank_height=round(half + c.tank_height - c.depth, 4))
-    if dataclasses.replace(c, **fields).speed_of_sound() != c0:
-        raise ValueError("the wedge's c0 depends on its tank's depth (gravity)")
-    return fields
+    return echo_free_tank(c, max(c.distribution_times) - c.impact_time(), headroom=c.tank_height - c.depth)
 
 
 def marin_case(dx: float) -> DamBreak:
@@ -134,8 +129,8 @@ def marin_case(dx: float) -> DamBreak:
     return dataclasses.replace(c, t_end=round(min(c.t_end, t_end), 3))
 
 
-#: the water above the cylinder's keel when it is deepest in the tank (m): the tank's height is
-#: the water's depth plus this
+#: the cylinder's tank's height above the water (m), where the cylinder starts (the section
+#: case's default tank's)
 CYLINDER_HEADROOM = 0.3
 
 
@@ -159,17 +154,26 @@ def echo_free_half_width(c0: float, t_window: float) -> float:
     return max(0.5, round(math.ceil(reach / 0.05 - 1e-9) * 0.05, 2))
 
 
+def echo_free_tank(case, t_window: float, *, headroom: float) -> dict:
+    """The tank fields (tank_width, depth, tank_height) of an entry ``case`` on the tank's centre
+    line whose impact's echo comes back after ``t_window`` (s) after the impact
+    (``echo_free_half_width``), ``headroom`` (m) of air above the water."""
+    c0 = case.speed_of_sound()
+    half = echo_free_half_width(c0, t_window)
+    fields = dict(tank_width=2.0 * half, depth=half, tank_height=round(half + headroom, 4))
+    if dataclasses.replace(case, **fields).speed_of_sound() != c0:  # mach_factor x max(speed, sqrt(g depth))
+        raise ValueError("the case's c0 depends on its tank's depth: size the tank for its own c0")
+    return fields
+
+
 def cylinder_case(dx: float) -> SectionEntry:
     """Circular cylinder, D = 0.2 m, entering at a constant 2 m/s (half domain), until the keel is
     0.45 D deep: Cs(s/D) against Campbell & Weynberg (1980) (``slamsph.theory.cylinder``), over
     s/D <= CS_WINDOW[1] free of the tank's acoustic echo (``echo_free_half_width``)."""
     c = SectionEntry(shape="cylinder", radius=0.1, dx=dx, symmetric=True, velocity=2.0, gap=0.01,
                      scheme=SEED_SCHEME, pressure_readout=FLUID_READOUT)
-    c0 = c.speed_of_sound()
-    half = echo_free_half_width(c0, CS_WINDOW[1] * 2.0 * c.radius / c.velocity)
-    c = dataclasses.replace(c, tank_width=2.0 * half, depth=half, tank_height=half + CYLINDER_HEADROOM)
-    if c.speed_of_sound() != c0:  # c0 = mach_factor x max(speed, sqrt(g depth)): the speed's here
-        raise ValueError("the cylinder's c0 depends on its tank's depth")
+    c = dataclasses.replace(c, **echo_free_tank(c, CS_WINDOW[1] * 2.0 * c.radius / c.velocity,
+                                                headroom=CYLINDER_HEADROOM))
     return dataclasses.replace(c, t_end=_r4(c.impact_time() + 0.45 * 0.2 / 2.0))
 
 
