@@ -328,8 +328,8 @@ def test_cylinder_tank_keeps_the_echo_out_of_the_window():
         c = P.cylinder_case(dx)
         window = CS_WINDOW[1] * 2.0 * c.radius / c.velocity  # s after the impact
         c0 = c.speed_of_sound()
-        # the echo's front, measured 5 ms early in a tank of 1.3 m (``ECHO_MARGIN``), still late
-        assert 2.0 * c.depth / c0 - 0.005 > window and 2.0 * (0.5 * c.tank_width) / c0 - 0.005 > window
+        # the echo's front, measured at 0.88 of 2 x depth / c0 (``ECHO_MARGIN``), still late
+        assert 0.85 * 2.0 * c.depth / c0 > window and 0.85 * 2.0 * (0.5 * c.tank_width) / c0 > window
         assert c.tank_height - c.depth == pytest.approx(P.CYLINDER_HEADROOM)
         c.validate()
 
@@ -352,5 +352,6 @@ def test_targets_rung_runs_without_gravity_in_an_echo_free_tank():
         window = max(c.distribution_times) - c.impact_time()
         c0 = c.speed_of_sound()
         assert c.scheme.gravity == 0.0
-        assert 2.0 * c.depth / c0 - 0.005 > window and c.tank_width / c0 - 0.005 > window
+        # the echo's front, measured at 0.87-0.92 of 2 x depth / c0 in the seed's tank at 30 deg
+        assert 0.85 * 2.0 * c.depth / c0 > window and 0.85 * c.tank_width / c0 > window
         assert c.tank_height - c.depth == pytest.approx(1.0 - 0.5)  # the seed's air above the water

@@ -136,8 +136,9 @@ CYLINDER_HEADROOM = 0.3
 
 #: the echo's margin over the window: the tank's half-width and depth are this times c0 x the
 #: window / 2. The echo comes back earlier than 2 x depth / c0: the keel has gone s deeper and
-#: the pulse has a width (in the 2.6 m x 1.3 m tank it reached Cs 38 ms after the impact, where
-#: 2 x 1.3 m / 60 m/s = 43 ms; dx = 4 mm)
+#: the pulse has a width: at 0.88 of 2 x depth / c0 for the cylinder (in the 2.6 m x 1.3 m tank
+#: it reached Cs 38 ms after the impact, where 2 x 1.3 m / 60 m/s = 43 ms; dx = 4 mm), at
+#: 0.87-0.92 for the 30 deg wedge in the seed's tank (tau = 16-17 ms, where 2 x 0.5 / 54 = 18 ms)
 ECHO_MARGIN = 1.2
 
 
