@@ -159,6 +159,12 @@ def _cmd_run(args) -> int:
     print(f"speed: {(s['particle_steps_per_second'] or 0) / 1e6:.2f} M particle-steps/s in the step loop "
           f"({s['loop_time_s']:.1f} s), {(s['particle_steps_per_wall_second'] or 0) / 1e6:.2f} M by wall "
           f"clock ({s['wall_time_s']:.1f} s with set-up, compilation and output)")
+    echo = s.get("acoustic_echo_t")
+    if echo is not None and s["t_end"] > echo:
+        print(f"note: from t = {echo:.4g} s the impact's pressure wave, carried at c0 = {s['c0']:.3g} m/s, is back "
+              f"at the body from the tank's walls and floor: the loads after it carry its echo (a tank "
+              f"{2 * case.echo_free_reach():.3g} m wide and {case.echo_free_reach():.3g} m deep keeps it out to "
+              f"t = {s['t_end']:.4g} s)")
     print(f"run folder: {result.run_dir}")
     if s["status"] == "stopped":
         print(f"stopped at step {s['steps']}; continue with: slamsph run --resume {result.run_dir}")

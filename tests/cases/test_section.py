@@ -73,3 +73,34 @@ def test_section_input_errors(tmp_path):
         SectionEntry(shape="polygon", section_file=str(tmp_path / "tri.csv"), symmetric=True).validate()
     assert SectionEntry(radius=0.1).impact_time() == pytest.approx(0.005)
     assert math.isclose(SectionEntry().breadth, 0.2, rel_tol=1e-6)
+
+
+def test_acoustic_echo_time_is_the_round_trip_to_the_nearest_wall_at_c0():
+    """The impact's pressure wave travels at c0 to the tank's nearest side wall or floor and back,
+    its front measured at ECHO_FRONT of the round trip (issue 19: a cylinder's Cs carries bumps
+    of +50-100% after it in the default tank); a tank of ``echo_free_reach`` keeps it out."""
+    import dataclasses
+
+    from slamsph.cases import SectionEntry, WedgeEntry
+    from slamsph.cases.entry import ECHO_FRONT
+
+    c = SectionEntry(dx=0.01).validate()
+    c0 = c.speed_of_sound()
+    assert c.acoustic_echo_time() == pytest.approx(c.impact_time() + ECHO_FRONT * 2 * 0.5 / c0)
+    deep = dataclasses.replace(c, depth=0.4, tank_height=0.7)  # the floor nearer than the walls
+    assert deep.acoustic_echo_time() == pytest.approx(c.impact_time() + ECHO_FRONT * 2 * 0.4 / c0, rel=1e-3)
+    w = WedgeEntry(dx=0.01).validate()
+    reach = w.echo_free_reach()
+    big = dataclasses.replace(w, tank_width=2 * reach, depth=reach, tank_height=reach + 0.5)
+    assert big.acoustic_echo_time() == pytest.approx(w.t_end)
+    assert w.acoustic_echo_time() < w.t_end  # the default wedge's run reads the echo at its end
+
+
+def test_run_notes_the_echo_in_its_summary_and_output(tmp_path, capsys):
+    from slamsph.cli import main
+
+    out = tmp_path / "s"
+    assert main(["run", "section", "--dx", "0.02", "--out", str(out), "--quiet", "--no-plots"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert 0.005 < summary["acoustic_echo_t"] < summary["t_end"]
+    assert f"from t = {summary['acoustic_echo_t']:.4g} s" in capsys.readouterr().out

@@ -322,13 +322,13 @@ def test_cylinder_tank_keeps_the_echo_out_of_the_window():
     (s/D = CS_WINDOW[1]), at every resolution (``plan.echo_free_half_width``)."""
     from slamsph.signals import CS_WINDOW
 
-    assert P.echo_free_half_width(60.0, 0.04) == 1.45  # 1.2 x 60 x 0.04 / 2 = 1.44, to 5 cm
+    assert P.echo_free_half_width(60.0, 0.04) == 1.45  # 60 x 0.04 / (2 x 0.85) = 1.41, to 5 cm
     assert P.echo_free_half_width(10.0, 0.01) == 0.5  # never smaller than the seed's tank
     for dx in (0.01, 0.004, 0.002):
         c = P.cylinder_case(dx)
         window = CS_WINDOW[1] * 2.0 * c.radius / c.velocity  # s after the impact
         c0 = c.speed_of_sound()
-        # the echo's front, measured at 0.88 of 2 x depth / c0 (``ECHO_MARGIN``), still late
+        # the echo's front, measured at 0.88 of 2 x depth / c0 (``cases.entry.ECHO_FRONT``), still late
         assert 0.85 * 2.0 * c.depth / c0 > window and 0.85 * 2.0 * (0.5 * c.tank_width) / c0 > window
         assert c.tank_height - c.depth == pytest.approx(P.CYLINDER_HEADROOM)
         c.validate()

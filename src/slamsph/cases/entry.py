@@ -70,6 +70,14 @@ class Pivoted(ImposedMotion):
         return self.law.angular_acceleration(t)
 
 
+#: where the impact's acoustic echo's front is back at the body, as a fraction of the round trip
+#: 2 L / c0 to the nearest of the tank's side walls and floor (``EntryMotion.acoustic_echo_time``):
+#: measured at 0.88 for the cylinder (D = 0.2 m, 2.6 m x 1.3 m tank, dx = 4 mm) and 0.87-0.92
+#: for the 30 deg wedge (the seed's 1 m x 0.5 m tank, dx = 3.2 mm), against the same runs in
+#: larger tanks (issue 19)
+ECHO_FRONT = 0.85
+
+
 @dataclass(frozen=True)
 class EntryMotion:
     """The body's motion in three degrees of freedom (fields shared by the entry cases).
@@ -276,6 +284,22 @@ class EntryMotion:
 
     def lowest_point(self, t: float) -> float:
         return float(self.outline_at(t)[:, 1].min())
+
+    def acoustic_echo_time(self) -> float:
+        """t (s) from which the impact's pressure wave is back at the body from the tank's side
+        walls or floor: impact_time + ECHO_FRONT x 2 L / c0, L the nearer of the water's depth
+        and the side walls' distance from the body's start. Weakly compressible SPH carries the
+        wave at c0, about 10 x the flow's speed (not water's 1480 m/s), so its echo is as strong
+        as the tank is small: the loads after this time carry it (in the section case's default
+        1 m x 0.5 m tank, bumps of +50-100% on a cylinder's Cs from s/D = 0.17). A tank whose
+        half-width and depth exceed c0 (t - impact_time) / (2 ECHO_FRONT) keeps it out until t."""
+        reach = min(self.depth, self.x_centre, self.tank_width - self.x_centre)
+        return self.impact_time() + ECHO_FRONT * 2.0 * reach / self.speed_of_sound()
+
+    def echo_free_reach(self) -> float:
+        """The half-width and depth (m) of a tank that keeps the impact's echo from the body
+        until t_end (``acoustic_echo_time``)."""
+        return self.speed_of_sound() * max(self.t_end - self.impact_time(), 0.0) / (2.0 * ECHO_FRONT)
 
     def impact_time(self) -> float:
         """t at which the body's lowest point reaches the still-water level (the air exerts no

@@ -258,7 +258,7 @@ class SectionEntry(EntryMotion, Case):
                 "heel": self.heel, "horizontal_velocity": self.horizontal_velocity,
                 "roll_rate": self.roll_rate, "inertia": self.inertia, "cog": list(self.cog_body),
                 "moment_about": "the centre of gravity cog",
-                "mass": self.mass, "impact_time": self.impact_time(), "probe_offset": self.offset,
+                "mass": self.mass, "impact_time": self.impact_time(), "acoustic_echo_t": self.acoustic_echo_time(), "probe_offset": self.offset,
                 "probe_footprint": self.probe_footprint, "pressure_readout": self.pressure_readout}
 
     def summary_extra(self, run_dir, sim):

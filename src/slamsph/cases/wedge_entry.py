@@ -303,7 +303,7 @@ class WedgeEntry(EntryMotion, Case):
             "heel": self.heel, "horizontal_velocity": self.horizontal_velocity,
             "roll_rate": self.roll_rate, "inertia": self.inertia,
             "cog": list(self.cog_body), "moment_about": "the centre of gravity cog",
-            "impact_time": self.impact_time(),
+            "impact_time": self.impact_time(), "acoustic_echo_t": self.acoustic_echo_time(),
             "probe_offset": self.offset, "probe_footprint": self.probe_footprint,
             "pressure_readout": self.pressure_readout, "root_thickness": self.root_thick,
         }

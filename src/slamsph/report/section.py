@@ -10,6 +10,7 @@ import numpy as np
 
 from ..io.files import read_csv
 from .style import new_figure, save
+from .wedge import echo_line
 
 
 def run_title(case) -> str:
@@ -39,6 +40,7 @@ def cs_plot(case, run_dir: Path) -> Path | None:
         ax.plot(s, cyl.von_karman(s), "b:", lw=1.2, label="von Karman (1929): pi (1 - 2 s/D)")
         ax.axhline(2 * np.pi, color="g", ls="-.", lw=1, label="Wagner (1932): 2 pi (s -> 0)")
         ax.axvspan(*CS_WINDOW, color="y", alpha=0.12, label="window of the comparison")
+    echo_line(ax, case, float(f["t"].max()), scale=lambda t: float(np.interp(t, f["t"], f["s_over_D"])))
     ax.set_xlim(0, None)
     ax.set_ylim(-1, 10)
     ax.set_xlabel("s / D   (keel penetration over breadth)")
@@ -55,6 +57,7 @@ def probe_plot(case, run_dir: Path) -> Path | None:
         ax.plot(d["t"], d[f"p_s{s:g}"] / 1e3, "-", lw=1, color=f"C{k}", label=f"probe s = {s * 100:g} cm from the keel")
     t = case.impact_time()
     ax.axvline(t, color="gray", lw=0.8, ls=":", label=f"impact: the keel reaches the water (t = {t:.4g} s)")
+    echo_line(ax, case, float(d["t"].max()) if d["t"].size else None)
     ax.set_xlabel("t (s)")
     ax.set_ylabel("p (kPa)")
     ax.set_title(f"Probe pressures, {run_title(case)}", fontsize=9)

@@ -143,7 +143,7 @@ def probe_plot(case, run_dir: Path, sim_sol) -> Path | None:
     if t_knuckle is not None and d["t"].size and t_knuckle <= d["t"].max():
         ax.axvline(t_knuckle, color="r", ls=":", lw=0.8,
                    label=f"similarity: knuckle wetted, t = {t_knuckle:.4g} s (theory ends)")
-    _impact_line(ax, case)
+    _impact_line(ax, case, float(d["t"].max()) if d["t"].size else None)
     ax.set_xlabel("t (s)")
     ax.set_ylabel("cp = p / (0.5 rho V^2)")
     ax.set_title(f"Probe pressures, {run_title(case)}", fontsize=9)
@@ -151,10 +151,23 @@ def probe_plot(case, run_dir: Path, sim_sol) -> Path | None:
     return save(fig, run_dir / "probes.png")
 
 
-def _impact_line(ax, case) -> None:
+def _impact_line(ax, case, t_max: float | None = None) -> None:
+    """The impact's time, and the tank's acoustic echo's where it comes before ``t_max``."""
     t = case.impact_time()
     point = "apex" if hasattr(case, "deadrise") else "keel"
     ax.axvline(t, color="gray", lw=0.8, ls=":", label=f"impact: the {point} reaches the water (t = {t:.4g} s)")
+    echo_line(ax, case, t_max)
+
+
+def echo_line(ax, case, t_max: float | None, *, scale=None) -> None:
+    """A dashed line where the tank's acoustic echo is back at the body
+    (``EntryMotion.acoustic_echo_time``), if before ``t_max``; ``scale(t)`` maps the time to the
+    axis (s/D for a section's Cs)."""
+    t = case.acoustic_echo_time()
+    if t_max is None or t >= t_max:
+        return
+    x = scale(t) if scale else t
+    ax.axvline(x, color="m", lw=0.8, ls="--", label=f"the tank's acoustic echo back at the body (t = {t:.4g} s)")
 
 
 def free_surface_plot(case, run_dir: Path) -> Path | None:
@@ -229,6 +242,7 @@ def force_wetted_plot(case, run_dir: Path, sim_sol) -> Path | None:
             if t is not None and t <= f["t"].max():
                 ax.axvline(t, color=colour, ls=":", lw=0.8,
                            label=f"{name}: knuckle wetted, t = {t:.4g} s (theory ends)")
+        echo_line(ax, case, float(f["t"].max()) if f["t"].size else None)
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
     axes[1].set_xlabel("t (s)")

@@ -22,6 +22,7 @@ import math
 from dataclasses import dataclass, field
 
 from ..cases import DamBreak, SectionEntry, WedgeEntry
+from ..cases.entry import ECHO_FRONT
 from ..signals import CS_WINDOW
 from ..config import SchemeConfig
 from ..theory.similarity import DEFAULT_RESOLUTION
@@ -134,14 +135,6 @@ def marin_case(dx: float) -> DamBreak:
 CYLINDER_HEADROOM = 0.3
 
 
-#: the echo's margin over the window: the tank's half-width and depth are this times c0 x the
-#: window / 2. The echo comes back earlier than 2 x depth / c0: the keel has gone s deeper and
-#: the pulse has a width: at 0.88 of 2 x depth / c0 for the cylinder (in the 2.6 m x 1.3 m tank
-#: it reached Cs 38 ms after the impact, where 2 x 1.3 m / 60 m/s = 43 ms; dx = 4 mm), at
-#: 0.87-0.92 for the 30 deg wedge in the seed's tank (tau = 16-17 ms, where 2 x 0.5 / 54 = 18 ms)
-ECHO_MARGIN = 1.2
-
-
 def echo_free_half_width(c0: float, t_window: float) -> float:
     """The tank's half-width and depth (m, a multiple of 5 cm, at least 0.5 m) that keep the
     impact's pressure wave, reflected by the side walls and the floor, away from the body until
@@ -151,7 +144,7 @@ def echo_free_half_width(c0: float, t_window: float) -> float:
     +50-100% on Cs at s/D = 0.17, 0.24 and 0.4 (dx = 4 mm, default scheme; gone in a tank 3 m x
     1.5 m deep, where the mean error against Campbell & Weynberg over s/D = 0.05-0.4 fell from
     +48% to +38%)."""
-    reach = ECHO_MARGIN * 0.5 * c0 * t_window
+    reach = 0.5 * c0 * t_window / ECHO_FRONT  # the front comes back early (``cases.entry.ECHO_FRONT``)
     return max(0.5, round(math.ceil(reach / 0.05 - 1e-9) * 0.05, 2))
 
 
