@@ -71,7 +71,8 @@ def face_readings(sim, faces: tuple[Face, ...], readout: FaceReadout, *, about: 
     particles = (p.x, p.y, p.m, p.rho, p.kind, c.cell_start, c.order, g.xmin, g.ymin, 1.0 / g.cell_size,
                  g.ncx, g.ncy, sim.h)
     rows = np.array([[f.x0, f.y0, f.tx, f.ty, f.nx, f.ny, f.length] for f in faces])
-    sensors, profile, face_loads, columns, turnover, apex_wet = make_face_reader(kern.w, kern.support)(
+    reader = make_face_reader(kern.w, kern.support, len(faces) > 1)  # two faces: one a thread
+    sensors, profile, face_loads, columns, turnover, apex_wet = reader(
         rows, (loads.x, loads.y, loads.fx, loads.fy), geometry, scans, particles)
     roots = tuple(root_at_column(int(k), thin_s, length) if depth > 0.0 else 0.0 for k in columns)
     if turnover_in_reach(dx, depth):

@@ -4,7 +4,9 @@ face's force and moment from it, the spray root by thickness and by the turnover
 whether the face is wet next to the apex. It composes the loops the separate read-outs use
 (``cpu_readout``, ``cpu_cells``, ``cpu_scans``), in their order and with their inputs, so its
 answers are theirs bit for bit; one call rather than tens of Python calls between them (right
-after a step those cost more than the loops: issue 23).
+after a step those cost more than the loops: issue 23). Two or more faces are read in parallel, a
+face a thread: each writes only its own rows, so the answers do not depend on the threads (the
+two faces of a 5 mm wedge: 0.54 ms of measurements a step against 0.71, interleaved, 2 threads).
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from .cpu_cells import make_face_contact_count
 from .cpu_readout import face_load, loads_on_faces, reaction_sensors, wet_at
@@ -21,9 +23,10 @@ from .jit_cache import cached
 
 
 @lru_cache(maxsize=None)
-def make_face_reader(w_fn, support):
+def make_face_reader(w_fn, support, parallel: bool = False):
     """``read(faces, loads, geometry, scans, particles)`` of straight faces, each argument a
-    tuple (numba unpacks it):
+    tuple (numba unpacks it); ``parallel``: the faces on the threads (for two or more: a region
+    costs more than one face's reading saves):
 
     - faces: (n, 7) array, a row (x0, y0, tx, ty, nx, ny, length) a face (origin, unit tangent,
       unit outward normal, length);
@@ -45,7 +48,6 @@ def make_face_reader(w_fn, support):
     turnover_scan = make_turnover_scan(w_fn, support)
     contact_count = make_face_contact_count()
 
-    @njit
     def read(faces, loads, geometry, scans, particles):
         lx, ly, lfx, lfy = loads
         (load_grid, load_start, reach2, contact_grid, wet_reach, sensor_s, n_sub, profile_s,
@@ -62,7 +64,7 @@ def make_face_reader(w_fn, support):
         turnover = np.full((n, 2), np.nan)
         apex_wet = np.empty(n, np.bool_)
         apex = np.full(1, apex_s)
-        for k in range(n):
+        for k in prange(n):  # the faces in parallel: each writes its own rows
             x0, y0, tx, ty, nx, ny, length = faces[k, 0], faces[k, 1], faces[k, 2], faces[k, 3], \
                 faces[k, 4], faces[k, 5], faces[k, 6]
             count = contact_count(x0, y0, tx, ty, nx, ny, contact_grid, x, y, kind,
@@ -89,4 +91,5 @@ def make_face_reader(w_fn, support):
                 turnover[k, 1] = tn
         return sensors, profile, face_loads, root_column, turnover, apex_wet
 
-    return cached(read)
+    # prange is range where compiled without parallel=True
+    return cached(njit(parallel=True)(read) if parallel else njit(read))
