@@ -161,10 +161,10 @@ def _cmd_run(args) -> int:
           f"clock ({s['wall_time_s']:.1f} s with set-up, compilation and output)")
     echo = s.get("acoustic_echo_t")
     if echo is not None and s["t_end"] > echo:
+        reach = case.echo_free_reach()
         print(f"note: from t = {echo:.4g} s the impact's pressure wave, carried at c0 = {s['c0']:.3g} m/s, is back "
               f"at the body from the tank's walls and floor: the loads after it carry its echo (a tank "
-              f"{2 * case.echo_free_reach():.3g} m wide and {case.echo_free_reach():.3g} m deep keeps it out to "
-              f"t = {s['t_end']:.4g} s)")
+              f"{2 * reach:.3g} m wide and {reach:.3g} m deep keeps it out to t = {s['t_end']:.4g} s)")
     print(f"run folder: {result.run_dir}")
     if s["status"] == "stopped":
         print(f"stopped at step {s['steps']}; continue with: slamsph run --resume {result.run_dir}")

@@ -78,6 +78,13 @@ class Pivoted(ImposedMotion):
 ECHO_FRONT = 0.85
 
 
+def echo_free_reach(c0: float, t_after_impact: float) -> float:
+    """The half-width and depth (m) of a tank, the body on its centre line, from which the
+    impact's pressure wave at c0 is not back at the body until ``t_after_impact`` (s) after the
+    impact (``EntryMotion.acoustic_echo_time``, inverted)."""
+    return c0 * max(t_after_impact, 0.0) / (2.0 * ECHO_FRONT)
+
+
 @dataclass(frozen=True)
 class EntryMotion:
     """The body's motion in three degrees of freedom (fields shared by the entry cases).
@@ -299,7 +306,7 @@ class EntryMotion:
     def echo_free_reach(self) -> float:
         """The half-width and depth (m) of a tank that keeps the impact's echo from the body
         until t_end (``acoustic_echo_time``)."""
-        return self.speed_of_sound() * max(self.t_end - self.impact_time(), 0.0) / (2.0 * ECHO_FRONT)
+        return echo_free_reach(self.speed_of_sound(), self.t_end - self.impact_time())
 
     def impact_time(self) -> float:
         """t at which the body's lowest point reaches the still-water level (the air exerts no

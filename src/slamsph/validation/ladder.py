@@ -46,7 +46,8 @@ class Target:
 
 
 def pressure_targets(angles) -> list[Target]:
-    """The targets of issue 19 on the default scheme's runs at the main resolution."""
+    """The targets of issue 19 on the targets' rung's runs at the main resolution (``TARGET_TAG``:
+    the default scheme in the similarity solution's conditions)."""
     out = []
     for beta in angles:
         p = f"ladder.{TARGET_TAG}.wedge{beta:g}"
@@ -76,8 +77,9 @@ def add_ladder(plan, *, dx: float, dx_tag: str, wedge_case, unbounded_tank, angl
                quick: bool = False) -> None:
     """Add every rung's wedge runs at ``dx`` (named ``dx_tag`` in the keys) to the plan
     (``plan.ladder``: [(tag, label, {beta: key})]); a rung whose runs the plan already has (the
-    seed's main runs) reuses them. Quick mode runs three rungs only: the seed, the previous
-    default and the default."""
+    seed's main runs) reuses them; a rung run in the similarity solution's unbounded water
+    (``Rung.unbounded``) gets the tank ``unbounded_tank(beta, scheme)``. Quick mode runs four
+    rungs only: the seed, the previous default, the default and the targets' rung."""
     for rung in LADDER:
         if quick and rung.tag not in ("seed", "fourtakas", "default", TARGET_TAG):  # the rest: full mode only
             continue

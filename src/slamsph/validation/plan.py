@@ -22,7 +22,7 @@ import math
 from dataclasses import dataclass, field
 
 from ..cases import DamBreak, SectionEntry, WedgeEntry
-from ..cases.entry import ECHO_FRONT
+from ..cases.entry import echo_free_reach
 from ..signals import CS_WINDOW
 from ..config import SchemeConfig
 from ..theory.similarity import DEFAULT_RESOLUTION
@@ -136,16 +136,15 @@ CYLINDER_HEADROOM = 0.3
 
 
 def echo_free_half_width(c0: float, t_window: float) -> float:
-    """The tank's half-width and depth (m, a multiple of 5 cm, at least 0.5 m) that keep the
-    impact's pressure wave, reflected by the side walls and the floor, away from the body until
-    ``t_window`` (s) after the impact: it travels at c0 there and back. In weakly compressible
+    """The tank's half-width and depth (m, ``cases.entry.echo_free_reach`` rounded up to 5 cm, at
+    least 0.5 m) that keep the impact's pressure wave, reflected by the side walls and the floor,
+    away from the body until ``t_window`` (s) after the impact. In weakly compressible
     SPH c0 is about 10 x the flow's speed, not water's 1480 m/s: in the 1 m x 0.5 m tank the echo
     returned 2 x 0.5 m / 60 m/s = 17 ms after the cylinder's impact (s/D = 0.17) and put bumps of
     +50-100% on Cs at s/D = 0.17, 0.24 and 0.4 (dx = 4 mm, default scheme; gone in a tank 3 m x
     1.5 m deep, where the mean error against Campbell & Weynberg over s/D = 0.05-0.4 fell from
     +48% to +38%)."""
-    reach = 0.5 * c0 * t_window / ECHO_FRONT  # the front comes back early (``cases.entry.ECHO_FRONT``)
-    return max(0.5, round(math.ceil(reach / 0.05 - 1e-9) * 0.05, 2))
+    return max(0.5, round(math.ceil(echo_free_reach(c0, t_window) / 0.05 - 1e-9) * 0.05, 2))
 
 
 def echo_free_tank(case, t_window: float, *, headroom: float) -> dict:
