@@ -18,6 +18,10 @@ MOVING_AVERAGE_S = 1e-3
 #: Cs of a section is compared with Campbell & Weynberg over this range of s/D (after the first
 #: instants, which a particle method cannot resolve, and before the section is half immersed)
 CS_WINDOW = (0.05, 0.4)
+#: and with the modified Logvinovich model (theory.cylinder.mlm) over this part of it, short of
+#: s/D = 0.17-0.18, where Wagner's contact nears the equator and the model's positive pressure
+#: vanishes (theory.cylinder.MLM_LAST_S_OVER_D)
+CS_MLM_WINDOW = (0.05, 0.15)
 #: the section's force is averaged over this window (s) before the comparison: dynamic
 #: boundaries are noisy
 CS_SMOOTHING_S = 1e-3

@@ -91,3 +91,54 @@ def test_cylinder_slamming_theory():
     # C&W decreases from 5.15 towards its linear tail
     v = cyl.campbell_weynberg(np.array([0.0, 0.05, 0.2, 0.5]))
     assert np.all(np.diff(v) < 0)
+
+
+def test_wagner_contact_of_the_circle():
+    # Wagner (1932): int_0^{pi/2} f(c sin t) dt = (pi/2) s; c^2 -> 4 R s for a shallow keel
+    # (the osculating parabola, Faltinsen 1990 sec. 9.2), below it beyond
+    from scipy import integrate
+
+    R = 0.1
+    c, dc = cyl.wagner_contact(1e-6, R)
+    assert c == pytest.approx(math.sqrt(4 * R * 1e-6), rel=1e-5)
+    for s in (0.002, 0.01, 0.03):
+        c, dc = cyl.wagner_contact(s, R)
+        f = lambda t: R - math.sqrt(R * R - (c * math.sin(t)) ** 2)  # noqa: E731
+        assert integrate.quad(f, 0, math.pi / 2)[0] == pytest.approx(math.pi / 2 * s, rel=1e-10)
+        assert c < math.sqrt(4 * R * s)
+        h = 1e-7   # dc/ds by a central difference of c(s)
+        fd = (cyl.wagner_contact(s + h, R)[0] - cyl.wagner_contact(s - h, R)[0]) / (2 * h)
+        assert dc == pytest.approx(fd, rel=1e-6)
+    with pytest.raises(ValueError, match="Wagner's contact"):
+        cyl.wagner_contact(2 * R * 0.19, R)   # past the equator's s/D = (1 - 2/pi)/2 = 0.18
+
+
+def test_mlm_slamming_coefficient_of_the_circle():
+    # Korobkin (2004) MLM: Cs -> Wagner's 2 pi as s -> 0; the force is the positive part of
+    # mlm_pressure, integrated here again by adaptive quadrature in x
+    from scipy import integrate, optimize
+
+    assert cyl.mlm(1e-8) == pytest.approx(2 * math.pi, rel=2e-3)
+    for sd in (0.02, 0.08, 0.14):
+        s = 2 * sd   # R = 1
+        c, dc = cyl.wagner_contact(s)
+        p = lambda x: float(cyl.mlm_pressure(x, s))  # noqa: E731
+        assert p(0.0) == pytest.approx(dc - 0.5, rel=1e-12)       # at the keel: c dc/ds / c - 1/2
+        x_star = optimize.brentq(p, 0.0, c * (1 - 1e-12))
+        force = 2 * integrate.quad(p, 0.0, x_star, limit=200)[0]  # F / (rho V^2 R) = Cs
+        assert cyl.mlm(sd) == pytest.approx(force, rel=1e-6)
+    v = cyl.mlm(np.array([0.0, 0.05, 0.1, 0.15, cyl.MLM_LAST_S_OVER_D + 1e-3]))
+    assert np.isnan(v[0]) and np.isnan(v[-1])
+    assert np.all(np.diff(v[1:4]) < 0)
+    assert float(cyl.mlm(0.1)) < float(cyl.wagner(0.1))
+
+
+def test_buoyancy_cs_is_the_displaced_segment_weight():
+    # shoelace area of the circle's part below the undisturbed surface, s deep
+    R, s, V, g = 0.1, 0.03, 2.0, 9.81
+    t = np.linspace(-math.acos((R - s) / R), math.acos((R - s) / R), 20001)
+    x, y = R * np.sin(t), R - R * np.cos(t)        # keel at y = 0, surface at y = s
+    area = 0.5 * abs(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+    cs = float(cyl.buoyancy_cs(s / (2 * R), diameter=2 * R, speed=V, gravity=g))
+    assert cs == pytest.approx(1000 * g * area / (0.5 * 1000 * V * V * 2 * R), rel=1e-6)
+    assert float(cyl.buoyancy_cs(0.0, diameter=0.2, speed=2.0)) == 0.0

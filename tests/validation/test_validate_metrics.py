@@ -212,7 +212,9 @@ def test_plan_contents():
                  | {k for items in plan.asymmetric.values() for _, k in items})  # issue 22: the default
         variants = ({k for _, k, _ in plan.wedge_sens + plan.mm_sens} | set(plan.wedge_candidate.values())
                     | study)
-        assert all(plan.runs[k].case.scheme == SEED_SCHEME for k in plan.runs if k not in variants)
+        cylinders = {k for _, k in plan.cylinder}   # the seed's scheme without gravity (its references have none)
+        assert all(plan.runs[k].case.scheme == dataclasses.replace(SEED_SCHEME, gravity=0.0) for k in cylinders)
+        assert all(plan.runs[k].case.scheme == SEED_SCHEME for k in plan.runs if k not in variants | cylinders)
         # issue 19's study: every rung's scheme on both wedges; the default refined (halving), the
         # cylinder, still water with both walls and the dam breaks with the default scheme
         rungs = {r.tag: r.scheme for r in LADDER}
@@ -332,6 +334,20 @@ def test_cylinder_tank_keeps_the_echo_out_of_the_window():
         assert 0.85 * 2.0 * c.depth / c0 > window and 0.85 * 2.0 * (0.5 * c.tank_width) / c0 > window
         assert c.tank_height - c.depth == pytest.approx(P.CYLINDER_HEADROOM)
         c.validate()
+
+
+def test_cylinder_runs_without_gravity():
+    """The cylinder's references, Campbell & Weynberg's fit of the slamming force and the 2D
+    modified Logvinovich model (Korobkin 2004), hold no buoyancy: the validation's cylinders, the
+    seed's and the default's, run without gravity, the default's with the targets' scheme."""
+    from slamsph.validation.options import TARGET_SCHEME
+
+    plan = P.build_plan("full")
+    assert plan.cylinder and plan.cylinder_default
+    for _, key in plan.cylinder + plan.cylinder_default:
+        assert plan.runs[key].case.scheme.gravity == 0.0
+    for _, key in plan.cylinder_default:
+        assert plan.runs[key].case.scheme == TARGET_SCHEME
 
 
 def test_targets_rung_runs_without_gravity_in_an_echo_free_tank():

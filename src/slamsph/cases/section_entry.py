@@ -45,7 +45,7 @@ from ..config import ConfigError, _check_choice, _check_positive, toml_value
 from ..geometry import block, tank_walls, wall_layers
 from ..io.files import read_csv
 from ..surface import READOUTS, body_force_now, body_moment_now, surface_pressure
-from ..signals import CS_WINDOW, probe_peaks, smoothed_cs
+from ..signals import CS_MLM_WINDOW, CS_WINDOW, probe_peaks, smoothed_cs
 from ..state import BODY, FLUID, WALL
 from .base import Case, Setup, join_particles
 from .entry import BodyMotionRecord, EntryMotion, probe_columns
@@ -275,18 +275,22 @@ class SectionEntry(EntryMotion, Case):
 
 
 def cylinder_cs_metrics(case, run_dir) -> dict:
-    """Cs against Campbell & Weynberg (1980) over ``CS_WINDOW`` of s/D: mean and RMS relative
-    error of the 1 ms-averaged Cs, and the mean Cs itself."""
-    from ..theory.cylinder import campbell_weynberg
+    """Cs against Campbell & Weynberg (1980) over ``CS_WINDOW`` of s/D and against the modified
+    Logvinovich model (Korobkin 2004) over ``CS_MLM_WINDOW``: mean and RMS relative error of the
+    1 ms-averaged Cs, and the mean Cs itself over ``CS_WINDOW``."""
+    from ..theory.cylinder import campbell_weynberg, mlm
 
     sd, cs = smoothed_cs(run_dir)
-    sel = (sd >= CS_WINDOW[0]) & (sd <= CS_WINDOW[1]) & np.isfinite(cs)
-    if sel.sum() < 3:
-        return {"cs_cw_rms_rel_error": None, "cs_cw_mean_rel_error": None}
-    ref = campbell_weynberg(sd[sel])
-    rel = cs[sel] / ref - 1.0
-    return {"cs_mean_window": float(np.mean(cs[sel])), "cs_cw_mean_rel_error": float(np.mean(rel)),
-            "cs_cw_rms_rel_error": float(np.sqrt(np.mean(rel ** 2))), "cs_window_s_over_D": list(CS_WINDOW)}
+    out = {}
+    for tag, ref, (lo, hi) in (("cw", campbell_weynberg, CS_WINDOW), ("mlm", mlm, CS_MLM_WINDOW)):
+        sel = (sd >= lo) & (sd <= hi) & np.isfinite(cs)
+        rel = cs[sel] / ref(sd[sel]) - 1.0 if sel.sum() >= 3 else None
+        out[f"cs_{tag}_mean_rel_error"] = None if rel is None else float(np.mean(rel))
+        out[f"cs_{tag}_rms_rel_error"] = None if rel is None else float(np.sqrt(np.mean(rel ** 2)))
+        if tag == "cw" and rel is not None:
+            out.update(cs_mean_window=float(np.mean(cs[sel])), cs_window_s_over_D=list(CS_WINDOW))
+    out["cs_mlm_window_s_over_D"] = list(CS_MLM_WINDOW)
+    return out
 
 
 class SectionProbes:

@@ -79,6 +79,24 @@ def atomic_write_text(path: str | Path, text: str) -> None:
         raise
 
 
+def check_ours_or_absent(path: str | Path, first_line: str, *, what: str) -> Path:
+    """``path`` if it does not exist or its first line is ``first_line`` (an earlier output of
+    the same command, which may be replaced); a ConfigError otherwise: slamsph never
+    overwrites a file it did not write."""
+    from ..config import ConfigError
+
+    path = Path(path)
+    if path.exists():
+        try:
+            with open(path, encoding="utf-8", errors="replace") as fh:
+                head = fh.readline().rstrip("\n")
+        except OSError as exc:
+            raise ConfigError(f"{what} {path} exists and cannot be read: {exc.strerror}") from None
+        if head != first_line:
+            raise ConfigError(f"{what} {path} exists and slamsph did not write it: choose another --out")
+    return path
+
+
 def _json_safe(obj):
     if isinstance(obj, float) and not math.isfinite(obj):
         return None

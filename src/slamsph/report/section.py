@@ -22,6 +22,18 @@ def run_title(case) -> str:
     return f"{what}, {how}, dx = {case.dx * 1000:g} mm"
 
 
+def mlm_curve(ax, cyl) -> None:
+    """The cylinder's modified Logvinovich model (``theory.cylinder.mlm``): solid over the s/D
+    it is compared on (``signals.CS_MLM_WINDOW``), dotted to its end, where it collapses."""
+    from ..signals import CS_MLM_WINDOW
+
+    s = np.linspace(1e-4, cyl.MLM_LAST_S_OVER_D - 1e-4, 300)
+    on = s <= CS_MLM_WINDOW[1]
+    ax.plot(s[on], cyl.mlm(s[on]), "m-", lw=1.5,
+            label="modified Logvinovich model (Korobkin 2004): 2D, no gravity")
+    ax.plot(s[~on], cyl.mlm(s[~on]), "m:", lw=1, label="the model beyond its use (contact near the equator)")
+
+
 def cs_plot(case, run_dir: Path) -> Path | None:
     from ..signals import CS_WINDOW, smoothed_cs
     from ..theory import cylinder as cyl
@@ -37,6 +49,10 @@ def cs_plot(case, run_dir: Path) -> Path | None:
     if case.shape == "cylinder":
         s = np.linspace(0.0, max(0.5, float(np.nanmax(f["s_over_D"]))), 300)
         ax.plot(s, cyl.campbell_weynberg(s), "r--", lw=1.5, label="Campbell & Weynberg (1980) fit")
+        mlm_curve(ax, cyl)
+        if case.scheme.gravity > 0 and case.motion == "imposed":
+            ax.plot(s, cyl.buoyancy_cs(s, diameter=2 * case.radius, speed=case.velocity, gravity=case.scheme.gravity),
+                    "-", color="c", lw=1, label="buoyancy rho g A(s) as a Cs (in the run's force, not in the theories)")
         ax.plot(s, cyl.von_karman(s), "b:", lw=1.2, label="von Karman (1929): pi (1 - 2 s/D)")
         ax.axhline(2 * np.pi, color="g", ls="-.", lw=1, label="Wagner (1932): 2 pi (s -> 0)")
         ax.axvspan(*CS_WINDOW, color="y", alpha=0.12, label="window of the comparison")

@@ -1,5 +1,6 @@
 """``slamsph theory ...`` command line: ``slamsph theory wedge --deadrise 30 [--out DIR] [--no-plot]``,
-``slamsph theory table [--angles 7.5 10 ...] [--resolution R] [--out DIR]``.
+``slamsph theory table [--angles 7.5 10 ...] [--resolution R] [--out DIR]``,
+``slamsph theory cylinder [--s-over-d 0.05 0.1 ...] [--diameter D --speed V --gravity G] [--out DIR]``.
 
 :func:`register` adds the ``theory`` subcommand to an argparse subparsers object; the main CLI
 calls ``args.func(args)``, which returns an exit code.
@@ -15,12 +16,12 @@ import numpy as np
 
 from .wagner import check_deadrise, wedge
 
-__all__ = ["register", "run_wedge", "run_table"]
+__all__ = ["register", "run_wedge", "run_table", "run_cylinder"]
 
 
 def register(subparsers) -> argparse.ArgumentParser:
     p = subparsers.add_parser("theory", help="analytic and semi-analytic reference solutions")
-    sub = p.add_subparsers(dest="theory_command", required=True, help="which reference: wedge, table")
+    sub = p.add_subparsers(dest="theory_command", required=True, help="which reference: wedge, table, cylinder")
     w = sub.add_parser("wedge", help="wedge entry: similarity solution and Wagner theory")
     w.add_argument("--deadrise", type=float, required=True, help="deadrise angle in degrees [7.5, 80]")
     w.add_argument("--out", type=Path, default=Path("."), help="output directory for the plot")
@@ -28,7 +29,78 @@ def register(subparsers) -> argparse.ArgumentParser:
     w.add_argument("--resolution", type=float, default=None, help="similarity solver resolution")
     w.set_defaults(func=run_wedge)
     _register_table(sub)
+    _register_cylinder(sub)
     return p
+
+
+#: the first line of cylinder_cs.csv, by which a rerun knows the file is its own
+CYLINDER_HEADER = "# slamming coefficient of a circular cylinder at constant speed (slamsph theory cylinder)"
+CYLINDER_COLUMNS = (
+    ("s_over_D", "keel penetration s below the undisturbed surface over the diameter D"),
+    ("von_karman", "von Karman (1929), NACA TN 321: pi (1 - 2 s/D)"),
+    ("wagner", "Wagner (1932), ZAMM 12: 2 pi, leading order in s/R"),
+    ("mlm", "modified Logvinovich model (Korobkin 2004, Eur. J. Appl. Math. 15), 2D, no gravity; "
+            "it collapses from s/D = 0.15 to 0 at 0.18, where Wagner's contact reaches the equator, "
+            "and is nan past it"),
+    ("campbell_weynberg", "Campbell & Weynberg (1980) fit of drop tests, as in DNV-RP-C205 sec. 8.3"),
+    ("buoyancy", "rho g A(s) of the displaced water as a Cs, at the given D, V and g (in none of the above)"),
+)
+
+
+def _register_cylinder(sub):
+    c = sub.add_parser(
+        "cylinder", help="circular cylinder at constant speed: Cs = F / (0.5 rho V^2 D) by s/D",
+        description="Print the slamming coefficient of a circular cylinder entering calm water at a "
+                    "constant speed by the classical models (von Karman, Wagner), the modified "
+                    "Logvinovich model and the Campbell & Weynberg fit, with the buoyancy of the "
+                    "displaced water as a Cs, and write it as OUT/cylinder_cs.csv. "
+                    "Exit status: 0 done, 2 bad input.")
+    c.add_argument("--s-over-d", type=float, nargs="+", metavar="S_D",
+                   default=[0.02, 0.05, 0.075, 0.1, 0.125, 0.15, 0.2, 0.3, 0.4],
+                   help="penetrations s/D, each in [0, 1] (default: %(default)s)")
+    c.add_argument("--diameter", type=float, default=0.2, help="D (m) for the buoyancy column")
+    c.add_argument("--speed", type=float, default=2.0, help="V (m/s) for the buoyancy column")
+    c.add_argument("--gravity", type=float, default=9.81, help="g (m/s^2) for the buoyancy column, >= 0")
+    c.add_argument("--out", type=Path, default=Path("."), help="folder for cylinder_cs.csv")
+    c.set_defaults(func=run_cylinder)
+
+
+def _check_cylinder_args(args):
+    from ..config import ConfigError
+
+    for name, v, lo in (("--diameter", args.diameter, 0.0), ("--speed", args.speed, 0.0)):
+        if not (math.isfinite(v) and v > lo):
+            raise ConfigError(f"{name} = {v!r} must be a positive number")
+    if not (math.isfinite(args.gravity) and args.gravity >= 0.0):
+        raise ConfigError(f"--gravity = {args.gravity!r} must be a number >= 0")
+    bad = [v for v in args.s_over_d if not (math.isfinite(v) and 0.0 <= v <= 1.0)]
+    if bad:
+        raise ConfigError(f"--s-over-d = {bad[0]!r} is outside [0, 1]")
+
+
+def run_cylinder(args) -> int:
+    """``slamsph theory cylinder``: bad input is a ConfigError (exit 2, one line naming the flag)."""
+    from ..io.files import atomic_write_text, check_ours_or_absent, writable_folder
+    from . import cylinder as cyl
+
+    _check_cylinder_args(args)
+    path = check_ours_or_absent(writable_folder(args.out, what="--out folder") / "cylinder_cs.csv",
+                                CYLINDER_HEADER, what="the table")
+    s = np.asarray(args.s_over_d, float)
+    cols = {"s_over_D": s, "von_karman": cyl.von_karman(s), "wagner": cyl.wagner(s), "mlm": cyl.mlm(s),
+            "campbell_weynberg": cyl.campbell_weynberg(s),
+            "buoyancy": cyl.buoyancy_cs(s, diameter=args.diameter, speed=args.speed, gravity=args.gravity)}
+    print(f"circular cylinder at constant speed, Cs = F / (0.5 rho V^2 D); buoyancy at D = {args.diameter:g} m, "
+          f"V = {args.speed:g} m/s, g = {args.gravity:g} m/s^2")
+    print("  ".join(f"{n:>17}" for n, _ in CYLINDER_COLUMNS))
+    for i in range(s.size):
+        print("  ".join(f"{cols[n][i]:17.4f}" if np.isfinite(cols[n][i]) else f"{'-':>17}" for n, _ in CYLINDER_COLUMNS))
+    lines = [CYLINDER_HEADER] + [f"# {n}: {m}" for n, m in CYLINDER_COLUMNS] + [",".join(n for n, _ in CYLINDER_COLUMNS)]
+    lines += [",".join(f"{cols[n][i]:.10g}" for n, _ in CYLINDER_COLUMNS)
+              for i in range(s.size)]
+    atomic_write_text(path, "\n".join(lines) + "\n")
+    print(f"wrote {path}")
+    return 0
 
 
 def _register_table(sub):
@@ -52,9 +124,9 @@ def _register_table(sub):
 def run_table(args) -> int:
     """``slamsph theory table``: bad input is a ConfigError (exit 2, one line naming the flag)."""
     from ..config import ConfigError
-    from ..io.files import writable_folder
+    from ..io.files import check_ours_or_absent, writable_folder
     from .similarity import DEADRISE_RANGE, DEFAULT_RESOLUTION, check_resolution
-    from .table import format_table, rows, write_csv
+    from .table import TABLE_HEADER, format_table, rows, write_csv
 
     try:
         lo, hi = DEADRISE_RANGE
@@ -63,6 +135,7 @@ def run_table(args) -> int:
     except ValueError as exc:
         raise ConfigError(str(exc)) from None
     out = writable_folder(args.out, what="--out folder")
+    check_ours_or_absent(Path(out) / "similarity_table.csv", TABLE_HEADER, what="the table")
     table = rows(angles, resolution=res)
     print(format_table(table))
     path = write_csv(table, Path(out) / "similarity_table.csv")

@@ -110,12 +110,18 @@ def format_table(table: list[dict]) -> str:
     return "\n".join(lines)
 
 
+#: the first line of similarity_table.csv, by which a rerun knows the file is its own
+TABLE_HEADER = ("# similarity solution of constant-speed wedge entry without gravity "
+                "(slamsph.theory.similarity) beside published values and Wagner-type theory")
+
+
 def write_csv(table: list[dict], path: Path) -> Path:
     """Write the table as CSV with a ``#`` header naming the columns and sources."""
-    path = Path(path)
+    from ..io.files import check_ours_or_absent
+
+    path = check_ours_or_absent(path, TABLE_HEADER, what="the table")
     with open(path, "w", newline="", encoding="utf-8") as f:
-        f.write("# similarity solution of constant-speed wedge entry without gravity "
-                "(slamsph.theory.similarity) beside published values and Wagner-type theory\n")
+        f.write(TABLE_HEADER + "\n")
         for name, meaning in COLUMNS:
             f.write(f"# {name}: {meaning}\n")
         w = csv.writer(f)

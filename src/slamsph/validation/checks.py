@@ -160,18 +160,24 @@ def checks_section(d, plan, flat, records, figures=None) -> None:
         rows = [[f"{dx * 1000:g} mm", flat.get(f"default_cylinder_dx{_dx_tag(dx)}.cs_mean_window"),
                  _pct(flat.get(f"default_cylinder_dx{_dx_tag(dx)}.cs_cw_mean_rel_error")),
                  _pct(flat.get(f"default_cylinder_dx{_dx_tag(dx)}.cs_cw_rms_rel_error")),
-                 _pass(flat.get(f"default_cylinder_dx{_dx_tag(dx)}.cs_cw_rms_rel_error"), CYLINDER_LIMIT)]
+                 _pass(flat.get(f"default_cylinder_dx{_dx_tag(dx)}.cs_cw_rms_rel_error"), CYLINDER_LIMIT),
+                 _pct(flat.get(f"default_cylinder_dx{_dx_tag(dx)}.cs_mlm_mean_rel_error")),
+                 _pct(flat.get(f"default_cylinder_dx{_dx_tag(dx)}.cs_mlm_rms_rel_error"))]
                 for dx, _ in plan.cylinder_default]
         d.h(3, "Cylinder with the default scheme (target: Cs within 15% of Campbell & Weynberg 1980, "
                "as in DNV-RP-C205, over s/D = 0.05-0.4)")
         tank = plan.runs[plan.cylinder_default[0][1]].case
-        d.p("Cs averaged over 1 ms (the force, not a pressure sample); the target holds where the RMS of "
-            "its relative error over the window is within 15%. The tank is "
+        d.p("Cs averaged over 1 ms (the force, not a pressure sample), without gravity (the fit is of the "
+            "slamming force; buoyancy would add 0.07-0.29 to Cs over s/D = 0.15-0.4); the target holds where "
+            "the RMS of its relative error over the window is within 15%. Beside it, the 2D modified Logvinovich "
+            "model (Korobkin 2004) over s/D = 0.05-0.15, where it holds: no target, it tells how much of the "
+            "difference from the experiments' fit a 2D potential flow has too. The tank is "
             f"{tank.tank_width:g} m wide and {tank.depth:g} m deep, so that the impact's pressure wave, "
             "which travels at c0, comes back from the side walls and the floor after the window "
             "(validation.plan.echo_free_half_width; in the 1 m x 0.5 m tank a section case has by default, its echo put bumps of "
             "+50-100% on Cs from s/D = 0.17).")
-        d.table(["dx", "mean Cs", "mean rel. error vs C&W", "RMS rel. error vs C&W", "target"], rows)
+        d.table(["dx", "mean Cs", "mean rel. error vs C&W", "RMS rel. error vs C&W", "target",
+                 "mean rel. error vs MLM", "RMS rel. error vs MLM"], rows)
     if plan.still_water:
         rows = [[wall, _pct(flat.get(f"still_water_{wall}.field_rms_rel_error_end")),
                  _pass(flat.get(f"still_water_{wall}.field_rms_rel_error_end"), STILL_LIMIT),

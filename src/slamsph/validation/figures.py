@@ -227,6 +227,7 @@ def _fig_front(fig_dir, plan, detail):
 def _fig_cylinder(fig_dir, plan, records):
     """Cs against s/D at every cylinder resolution, with the theories of slamsph.theory.cylinder."""
     from ..signals import CS_WINDOW, smoothed_cs
+    from ..report.section import mlm_curve
     from ..report.style import new_figure
     from ..theory import cylinder as cyl
 
@@ -240,9 +241,10 @@ def _fig_cylinder(fig_dir, plan, records):
         ax.plot(sd, cs, "-", color=f"C{k}", lw=1.3, label=f"slamsph dx = {dx * 1000:g} mm (1 ms average)")
     s = np.linspace(0.0, 0.5, 300)
     ax.plot(s, cyl.campbell_weynberg(s), "k--", lw=1.5, label="Campbell & Weynberg (1980) fit")
+    mlm_curve(ax, cyl)
     ax.plot(s, cyl.von_karman(s), "b:", lw=1.2, label="von Karman (1929)")
     ax.axhline(2 * math.pi, color="g", ls="-.", lw=1, label="Wagner (1932), s -> 0")
-    ax.axvspan(*CS_WINDOW, color="y", alpha=0.12, label="compared")
+    ax.axvspan(*CS_WINDOW, color="y", alpha=0.12, label="compared with Campbell & Weynberg")
     ax.set_xlim(0, 0.5)
     ax.set_ylim(-1, 10)
     ax.set_xlabel("s / D")

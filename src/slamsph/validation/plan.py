@@ -161,10 +161,13 @@ def echo_free_tank(case, t_window: float, *, headroom: float) -> dict:
 
 def cylinder_case(dx: float) -> SectionEntry:
     """Circular cylinder, D = 0.2 m, entering at a constant 2 m/s (half domain), until the keel is
-    0.45 D deep: Cs(s/D) against Campbell & Weynberg (1980) (``slamsph.theory.cylinder``), over
-    s/D <= CS_WINDOW[1] free of the tank's acoustic echo (``echo_free_half_width``)."""
+    0.45 D deep: Cs(s/D) against Campbell & Weynberg (1980) and the modified Logvinovich model
+    (``slamsph.theory.cylinder``), over s/D <= CS_WINDOW[1] free of the tank's acoustic echo
+    (``echo_free_half_width``), without gravity: both references are of the hydrodynamic force
+    alone, and the buoyancy of the displaced water, which a run with gravity adds, is 0.07 of Cs
+    at s/D = 0.15 and 0.29 at 0.4 (``theory.cylinder.buoyancy_cs``; C&W's fit is 0.82 there)."""
     c = SectionEntry(shape="cylinder", radius=0.1, dx=dx, symmetric=True, velocity=2.0, gap=0.01,
-                     scheme=SEED_SCHEME, pressure_readout=FLUID_READOUT)
+                     scheme=dataclasses.replace(SEED_SCHEME, gravity=0.0), pressure_readout=FLUID_READOUT)
     c = dataclasses.replace(c, **echo_free_tank(c, CS_WINDOW[1] * 2.0 * c.radius / c.velocity,
                                                 headroom=CYLINDER_HEADROOM))
     return dataclasses.replace(c, t_end=_r4(c.impact_time() + 0.45 * 0.2 / 2.0))
@@ -261,7 +264,7 @@ def build_plan(mode: str = "quick") -> Plan:
         plan.mm_sens.append((label, key, tag))
     for dx in m["cyl_dx"]:
         key = plan.add(f"cylinder_dx{_dx_tag(dx)}", cylinder_case(dx),
-                       f"cylinder D = 0.2 m, V = 2 m/s, dx = {dx * 1000:g} mm")
+                       f"cylinder D = 0.2 m, V = 2 m/s, dx = {dx * 1000:g} mm, without gravity")
         plan.cylinder.append((dx, key))
     add_pressure_study(plan, m)
     from .drop import drop_case
@@ -296,9 +299,10 @@ def add_pressure_study(plan: Plan, m: dict) -> None:
                           "echo-free tank"))
             for dx in m["default_res_dx"]]
     for dx in m["cyl_dx"]:
-        case = dataclasses.replace(cylinder_case(dx), scheme=DEFAULT_SCHEME)
+        case = dataclasses.replace(cylinder_case(dx), scheme=TARGET_SCHEME)
         plan.cylinder_default.append((dx, plan.add(f"default_cylinder_dx{_dx_tag(dx)}", case,
-                                                   f"cylinder D = 0.2 m, dx = {dx * 1000:g} mm, default scheme")))
+                                                   f"cylinder D = 0.2 m, dx = {dx * 1000:g} mm, default scheme "
+                                                   "without gravity")))
     for wall in ("dynamic", "adami"):
         scheme = dataclasses.replace(DEFAULT_SCHEME, wall=wall)
         case = StillWater(dx=m["still_dx"], t_end=m["still_t"], scheme=scheme)

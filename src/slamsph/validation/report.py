@@ -427,16 +427,22 @@ def build_doc(plan, records, flat, theories, figures, target_rows, meta, *, pres
         + (f", in a tank {tank.tank_width:g} m wide and {tank.depth:g} m deep, where the impact's acoustic echo "
            "comes back after the window: validation.plan.echo_free_half_width" if tank else "") + "). "
         "Cs = F / (0.5 rho V^2 D), the force averaged over 1 ms, against the empirical fit of Campbell & Weynberg "
-        "(1980), Wolfson Unit Report 440 (as quoted in DNV-RP-C205 sec. 8.3), over s/D in [0.05, 0.4]; "
-        "von Karman (1929, NACA TN 321: pi at first contact) and Wagner (1932, ZAMM 12: 2 pi) are the "
-        "first-instant limits, drawn in the figure. No target was set for this case: the numbers are reported.")
+        "(1980), Wolfson Unit Report 440 (as quoted in DNV-RP-C205 sec. 8.3), over s/D in [0.05, 0.4], and "
+        "against the modified Logvinovich model (Korobkin 2004, Eur. J. Appl. Math. 15: a 2D potential-flow model, "
+        "slamsph.theory.cylinder.mlm) over s/D in [0.05, 0.15], short of where Wagner's contact nears the "
+        "equator and the model ends; von Karman (1929, NACA TN 321: pi at first contact) and Wagner (1932, "
+        "ZAMM 12: 2 pi) are the first-instant limits, drawn in the figure. The runs have no gravity: both "
+        "references are of the hydrodynamic force alone (the buoyancy of the displaced water would add 0.07 to "
+        "Cs at s/D = 0.15 and 0.29 at 0.4). No target was set for this case: the numbers are reported.")
     rows = []
     for dx, key in plan.cylinder:
         q = f"cylinder_dx{_dx_tag(dx)}"
         rows.append([f"{dx * 1000:g} mm", (records[key].get("summary") or {}).get("particles"),
                      flat.get(f"{q}.cs_mean_window"), _pct(flat.get(f"{q}.cs_cw_mean_rel_error")),
-                     _pct(flat.get(f"{q}.cs_cw_rms_rel_error"))])
-    d.table(["dx", "particles", "mean Cs in the window", "mean rel. error vs C&W", "RMS rel. error vs C&W"], rows)
+                     _pct(flat.get(f"{q}.cs_cw_rms_rel_error")), _pct(flat.get(f"{q}.cs_mlm_mean_rel_error")),
+                     _pct(flat.get(f"{q}.cs_mlm_rms_rel_error"))])
+    d.table(["dx", "particles", "mean Cs in the window", "mean rel. error vs C&W", "RMS rel. error vs C&W",
+             "mean rel. error vs MLM", "RMS rel. error vs MLM"], rows)
     if "cylinder" in figures:
         d.img(figures["cylinder"], "cylinder slamming coefficient")
 
