@@ -231,14 +231,16 @@ def _fig_cylinder(fig_dir, plan, records):
     from ..report.style import new_figure
     from ..theory import cylinder as cyl
 
-    done = [(dx, key) for dx, key in plan.cylinder
-            if (records.get(key, {}).get("summary") or {}).get("status") == "completed"]
+    done = [(dx, key, what, style) for items, what, style in ((plan.cylinder, "seed scheme", "--"),
+                                                               (plan.cylinder_default, "default scheme", "-"))
+            for dx, key in items if (records.get(key, {}).get("summary") or {}).get("status") == "completed"]
     if not done:
         return None
     fig, ax = new_figure(7.5, 4.8)
-    for k, (dx, key) in enumerate(done):
+    for dx, key, what, style in done:
         sd, cs = smoothed_cs(Path(records[key]["run_dir"]))
-        ax.plot(sd, cs, "-", color=f"C{k}", lw=1.3, label=f"slamsph dx = {dx * 1000:g} mm (1 ms average)")
+        k = sorted({d for d, *_ in done}, reverse=True).index(dx)
+        ax.plot(sd, cs, style, color=f"C{k}", lw=1.3, label=f"slamsph, {what}, dx = {dx * 1000:g} mm (1 ms average)")
     s = np.linspace(0.0, 0.5, 300)
     ax.plot(s, cyl.campbell_weynberg(s), "k--", lw=1.5, label="Campbell & Weynberg (1980) fit")
     mlm_curve(ax, cyl)
@@ -249,7 +251,7 @@ def _fig_cylinder(fig_dir, plan, records):
     ax.set_ylim(-1, 10)
     ax.set_xlabel("s / D")
     ax.set_ylabel("Cs = F / (0.5 rho V^2 D)")
-    ax.set_title("Cylinder entry at 2 m/s, D = 0.2 m")
+    ax.set_title("Cylinder entry at 2 m/s, D = 0.2 m, without gravity")
     ax.legend(fontsize=7)
     return _save(fig, fig_dir / "cylinder_cs.png")
 
