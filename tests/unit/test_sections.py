@@ -142,3 +142,20 @@ def test_buoyancy_cs_is_the_displaced_segment_weight():
     cs = float(cyl.buoyancy_cs(s / (2 * R), diameter=2 * R, speed=V, gravity=g))
     assert cs == pytest.approx(1000 * g * area / (0.5 * 1000 * V * V * 2 * R), rel=1e-6)
     assert float(cyl.buoyancy_cs(0.0, diameter=0.2, speed=2.0)) == 0.0
+
+
+def test_mlm_probe_pressure_on_the_arc():
+    # the model's pressure at a probe: rho V^2 mlm_pressure at x = R sin(arc / R) while wet
+    R, V, rho = 0.1, 2.0, 1000.0
+    tau = np.array([-1e-3, 0.0, 2e-3, 6e-3, 0.5 * R / V])
+    keel = cyl.mlm_probe_pressure(0.0, tau, radius=R, speed=V, rho=rho)
+    assert np.isnan(keel[0]) and np.isnan(keel[1]) and np.isnan(keel[-1])  # before contact, past the end
+    for t, p in zip(tau[2:4], keel[2:4]):
+        c, dc = cyl.wagner_contact(V * t / R)        # lengths in R: dc/ds is the same
+        assert p == pytest.approx(rho * V * V * (dc - 0.5), rel=1e-12)
+    arc = 0.05
+    x = R * math.sin(arc / R)
+    p = cyl.mlm_probe_pressure(arc, tau[2:4], radius=R, speed=V, rho=rho)
+    wet = [cyl.wagner_contact(V * t, R)[0] > x for t in tau[2:4]]
+    assert wet == [False, True] and np.isnan(p[0])   # dry at 2 ms: Wagner's contact is short of it
+    assert p[1] == pytest.approx(rho * V * V * float(cyl.mlm_pressure(x / R, V * tau[3] / R)), rel=1e-12)

@@ -69,11 +69,26 @@ def cs_plot(case, run_dir: Path) -> Path | None:
 def probe_plot(case, run_dir: Path) -> Path | None:
     d = read_csv(run_dir / "probes.csv")
     fig, ax = new_figure(7.5, 4.2)
+    t = case.impact_time()
+    mlm_probes = case.shape == "cylinder" and case.motion == "imposed" and case.heel == 0
     for k, s in enumerate(case.probes_s):
         ax.plot(d["t"], d[f"p_s{s:g}"] / 1e3, "-", lw=1, color=f"C{k}", label=f"probe s = {s * 100:g} cm from the keel")
-    t = case.impact_time()
+        if mlm_probes:
+            from ..theory.cylinder import mlm_probe_pressure
+
+            from ..signals import CS_MLM_WINDOW
+
+            t_last = min(float(d["t"].max()) if d["t"].size else t, t + CS_MLM_WINDOW[1] * 2 * case.radius / case.velocity)
+            tt = np.linspace(t, t_last, 600)
+            p = mlm_probe_pressure(s, tt - t, radius=case.radius, speed=case.velocity, rho=case.scheme.rho0)
+            ax.plot(tt, np.where(p >= 0, p, np.nan) / 1e3, "--", lw=1.2, color=f"C{k}",
+                    label=f"s = {s * 100:g} cm: modified Logvinovich model (Korobkin 2004; 2D, no gravity; "
+                          "where positive, to s/D = 0.15)")
     ax.axvline(t, color="gray", lw=0.8, ls=":", label=f"impact: the keel reaches the water (t = {t:.4g} s)")
     echo_line(ax, case, float(d["t"].max()) if d["t"].size else None)
+    measured = np.array([np.nanmax(d[f"p_s{s:g}"], initial=0.0) for s in case.probes_s])
+    if mlm_probes and measured.size and np.isfinite(measured).all() and measured.max() > 0:
+        ax.set_ylim(top=1.3 * measured.max() / 1e3)   # the model's 1/sqrt(tau) at the keel's first contact
     ax.set_xlabel("t (s)")
     ax.set_ylabel("p (kPa)")
     ax.set_title(f"Probe pressures, {run_title(case)}", fontsize=9)

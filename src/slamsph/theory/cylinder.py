@@ -97,6 +97,24 @@ def mlm_pressure(x, s, R=1.0):
     return np.where(np.abs(x) < c, p, np.nan)
 
 
+def mlm_probe_pressure(arc, tau, *, radius, speed, rho=1000.0):
+    """The MLM's pressure (Pa) at the point ``arc`` (m) along the circle from the keel, at
+    ``tau`` (s, array) after the keel meets the water at constant ``speed``: ``mlm_pressure`` at
+    x = R sin(arc / R) times rho V^2, where x < c; NaN where the model has no value (dry,
+    tau <= 0, or s/D past ``MLM_LAST_S_OVER_D``). Negative near the contact point, where the
+    model fails (its force leaves that part out)."""
+    R = float(radius)
+    x = R * math.sin(min(abs(float(arc)) / R, 0.5 * PI))
+    out = []
+    for t in np.atleast_1d(np.asarray(tau, float)):
+        s = speed * t
+        if not 0.0 < s < 2.0 * R * MLM_LAST_S_OVER_D:
+            out.append(np.nan)
+            continue
+        out.append(rho * speed * speed * float(mlm_pressure(x / R, s / R)))  # lengths in R
+    return np.array(out)
+
+
 def mlm(s_over_d):
     """Cs = F / (0.5 rho V^2 D) of the MLM (Korobkin 2004) at constant speed: the pressure
     ``mlm_pressure`` integrated over the wetted part where it is positive (Korobkin's cut; it
