@@ -78,6 +78,15 @@ class Section:
         d = np.min(np.hypot(mirrored[:, None, 0] - pts[None, :, 0], mirrored[:, None, 1] - pts[None, :, 1]), axis=1)
         return bool(np.all(d < tol * scale))
 
+    def starboard_profile(self) -> tuple[np.ndarray, np.ndarray]:
+        """(x, y) of the vertices from the keel along the starboard side while x increases and y
+        does not fall (to the widest point, or a vertical side's foot): the shape y = f(x) a
+        Wagner-type model of an upright entry needs."""
+        k = 0
+        while k + 1 < self.x.size and self.x[k + 1] > self.x[k] and self.y[k + 1] >= self.y[k]:
+            k += 1
+        return self.x[:k + 1].copy(), self.y[:k + 1].copy()
+
     def at(self, s) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(x, y, nx, ny) at arc lengths s from the keel (starboard first); n the outward normal
         of the edge the point lies on."""

@@ -146,16 +146,30 @@ def test_buoyancy_cs_is_the_displaced_segment_weight():
 
 def test_mlm_probe_pressure_on_the_arc():
     # the model's pressure at a probe: rho V^2 mlm_pressure at x = R sin(arc / R) while wet
+    from slamsph.theory import mlm
+
     R, V, rho = 0.1, 2.0, 1000.0
+    prof = cyl.profile(R)
     tau = np.array([-1e-3, 0.0, 2e-3, 6e-3, 0.5 * R / V])
-    keel = cyl.mlm_probe_pressure(0.0, tau, radius=R, speed=V, rho=rho)
+    keel = mlm.probe_pressure(prof, 0.0, tau, speed=V, rho=rho)
     assert np.isnan(keel[0]) and np.isnan(keel[1]) and np.isnan(keel[-1])  # before contact, past the end
     for t, p in zip(tau[2:4], keel[2:4]):
         c, dc = cyl.wagner_contact(V * t / R)        # lengths in R: dc/ds is the same
         assert p == pytest.approx(rho * V * V * (dc - 0.5), rel=1e-12)
-    arc = 0.05
-    x = R * math.sin(arc / R)
-    p = cyl.mlm_probe_pressure(arc, tau[2:4], radius=R, speed=V, rho=rho)
+    x = R * math.sin(0.05 / R)                       # 5 cm of arc from the keel
+    p = mlm.probe_pressure(prof, x, tau[2:4], speed=V, rho=rho)
     wet = [cyl.wagner_contact(V * t, R)[0] > x for t in tau[2:4]]
     assert wet == [False, True] and np.isnan(p[0])   # dry at 2 ms: Wagner's contact is short of it
     assert p[1] == pytest.approx(rho * V * V * float(cyl.mlm_pressure(x / R, V * tau[3] / R)), rel=1e-12)
+    assert cyl.mlm(0.1) == pytest.approx(float(mlm.slamming_coefficient(prof, 0.1, 2 * R)), rel=1e-9)
+
+
+def test_starboard_profile_of_sections():
+    from slamsph import sections
+
+    sec = sections.from_offsets([0.0, 0.05, 0.1, 0.2], [0.02, 0.08, 0.1, 0.1])   # flat keel, then a wall
+    x, y = sec.starboard_profile()
+    assert list(x) == [0.0, 0.02, 0.08, 0.1] and list(y) == [0.0, 0.0, 0.05, 0.1]
+    c = sections.cylinder(0.1)
+    x, y = c.starboard_profile()
+    assert x[-1] == pytest.approx(0.1) and y[-1] == pytest.approx(0.1)         # to the equator

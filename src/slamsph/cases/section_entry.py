@@ -163,6 +163,20 @@ class SectionEntry(EntryMotion, Case):
         """D of Cs = F / (0.5 rho V^2 D): 2 radius for a cylinder, the largest width otherwise."""
         return 2.0 * self.radius if self.shape == "cylinder" else self.section.breadth
 
+    def mlm_profile(self):
+        """The section's shape (m) for the modified Logvinovich model (``theory.mlm``), or None
+        where the model does not apply: it is of a symmetric section entering upright, straight
+        down, at a constant speed."""
+        from ..theory import cylinder, mlm
+
+        moving_otherwise = self.heel or self.roll_rate or self.horizontal_velocity or self.velocity_table_t
+        if self.motion != "imposed" or moving_otherwise:
+            return None
+        if self.shape == "cylinder":
+            return cylinder.profile(self.radius)
+        x, y = self.section.starboard_profile()
+        return mlm.polyline(x, y) if self.section.symmetric() and x.size >= 2 else None
+
     @property
     def x_centre(self) -> float:
         return 0.5 * self.tank_width

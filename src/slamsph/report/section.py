@@ -22,16 +22,21 @@ def run_title(case) -> str:
     return f"{what}, {how}, dx = {case.dx * 1000:g} mm"
 
 
-def mlm_curve(ax, cyl) -> None:
-    """The cylinder's modified Logvinovich model (``theory.cylinder.mlm``): solid over the s/D
-    it is compared on (``signals.CS_MLM_WINDOW``), dotted to its end, where it collapses."""
+def mlm_curve(ax, profile, *, breadth: float) -> None:
+    """Cs of the modified Logvinovich model (``theory.mlm``) of ``profile`` against s/D (D =
+    ``breadth``): solid over the same share of the model's range as the cylinder's comparison
+    (s/D to ``signals.CS_MLM_WINDOW[1]`` of its 0.18), dotted to the model's end, where the
+    contact nears the profile's widest point and the force collapses."""
     from ..signals import CS_MLM_WINDOW
+    from ..theory import mlm
+    from ..theory.cylinder import MLM_LAST_S_OVER_D
 
-    s = np.linspace(1e-4, cyl.MLM_LAST_S_OVER_D - 1e-4, 300)
-    on = s <= CS_MLM_WINDOW[1]
-    ax.plot(s[on], cyl.mlm(s[on]), "m-", lw=1.5,
-            label="modified Logvinovich model (Korobkin 2004): 2D, no gravity")
-    ax.plot(s[~on], cyl.mlm(s[~on]), "m:", lw=1, label="the model beyond its use (contact near the equator)")
+    end = profile.last_depth / breadth
+    s = np.linspace(1e-4 * end, end * (1 - 1e-4), 300)
+    on = s <= end * CS_MLM_WINDOW[1] / MLM_LAST_S_OVER_D
+    cs = mlm.slamming_coefficient(profile, s, breadth)
+    ax.plot(s[on], cs[on], "m-", lw=1.5, label="modified Logvinovich model (Korobkin 2004): 2D, no gravity")
+    ax.plot(s[~on], cs[~on], "m:", lw=1, label="the model near its end (contact near the widest point)")
 
 
 def cs_plot(case, run_dir: Path) -> Path | None:
@@ -46,10 +51,12 @@ def cs_plot(case, run_dir: Path) -> Path | None:
     ax.plot(f["s_over_D"][ok], f["Cs"][ok], "-", color="0.7", lw=0.6, label="slamsph Cs (every sample)")
     sd, cs = smoothed_cs(run_dir)
     ax.plot(sd, cs, "k-", lw=1.5, label="slamsph Cs, 1 ms moving average")
+    profile = case.mlm_profile()
+    if profile is not None:
+        mlm_curve(ax, profile, breadth=case.breadth)
     if case.shape == "cylinder":
         s = np.linspace(0.0, max(0.5, float(np.nanmax(f["s_over_D"]))), 300)
         ax.plot(s, cyl.campbell_weynberg(s), "r--", lw=1.5, label="Campbell & Weynberg (1980) fit")
-        mlm_curve(ax, cyl)
         if case.scheme.gravity > 0 and case.motion == "imposed":
             ax.plot(s, cyl.buoyancy_cs(s, diameter=2 * case.radius, speed=case.velocity, gravity=case.scheme.gravity),
                     "-", color="c", lw=1, label="buoyancy rho g A(s) as a Cs (in the run's force, not in the theories)")
@@ -70,20 +77,13 @@ def probe_plot(case, run_dir: Path) -> Path | None:
     d = read_csv(run_dir / "probes.csv")
     fig, ax = new_figure(7.5, 4.2)
     t = case.impact_time()
-    mlm_probes = case.shape == "cylinder" and case.motion == "imposed" and case.heel == 0
+    profile = case.mlm_profile()
+    mlm_probes = profile is not None
     for k, s in enumerate(case.probes_s):
         ax.plot(d["t"], d[f"p_s{s:g}"] / 1e3, "-", lw=1, color=f"C{k}", label=f"probe s = {s * 100:g} cm from the keel")
         if mlm_probes:
-            from ..theory.cylinder import mlm_probe_pressure
-
-            from ..signals import CS_MLM_WINDOW
-
-            t_last = min(float(d["t"].max()) if d["t"].size else t, t + CS_MLM_WINDOW[1] * 2 * case.radius / case.velocity)
-            tt = np.linspace(t, t_last, 600)
-            p = mlm_probe_pressure(s, tt - t, radius=case.radius, speed=case.velocity, rho=case.scheme.rho0)
-            ax.plot(tt, np.where(p >= 0, p, np.nan) / 1e3, "--", lw=1.2, color=f"C{k}",
-                    label=f"s = {s * 100:g} cm: modified Logvinovich model (Korobkin 2004; 2D, no gravity; "
-                          "where positive, to s/D = 0.15)")
+            _mlm_probe_line(ax, case, profile, s, t_impact=t, t_end=float(d["t"].max()) if d["t"].size else t,
+                            color=f"C{k}")
     ax.axvline(t, color="gray", lw=0.8, ls=":", label=f"impact: the keel reaches the water (t = {t:.4g} s)")
     echo_line(ax, case, float(d["t"].max()) if d["t"].size else None)
     measured = np.array([np.nanmax(d[f"p_s{s:g}"], initial=0.0) for s in case.probes_s])
@@ -94,6 +94,23 @@ def probe_plot(case, run_dir: Path) -> Path | None:
     ax.set_title(f"Probe pressures, {run_title(case)}", fontsize=9)
     ax.legend(fontsize=7)
     return save(fig, run_dir / "probes.png")
+
+
+def _mlm_probe_line(ax, case, profile, s, *, t_impact, t_end, color) -> None:
+    """The modified Logvinovich model's pressure at the probe s (m of arc from the keel) while it
+    is positive, over the part of the model's range ``mlm_curve`` draws solid."""
+    from ..signals import CS_MLM_WINDOW
+    from ..theory import mlm
+    from ..theory.cylinder import MLM_LAST_S_OVER_D
+
+    x = float(case.section.at(np.array([s]))[0][0])
+    if x > profile.x_max:
+        return
+    t_last = min(t_end, t_impact + profile.last_depth * CS_MLM_WINDOW[1] / MLM_LAST_S_OVER_D / case.velocity)
+    tt = np.linspace(t_impact, t_last, 600)
+    p = mlm.probe_pressure(profile, x, tt - t_impact, speed=case.velocity, rho=case.scheme.rho0)
+    ax.plot(tt, np.where(p >= 0, p, np.nan) / 1e3, "--", lw=1.2, color=color,
+            label=f"s = {s * 100:g} cm: modified Logvinovich model (Korobkin 2004; 2D, no gravity; where positive)")
 
 
 def section_plots(case, run_dir) -> list[Path]:

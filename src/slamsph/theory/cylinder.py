@@ -33,7 +33,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy import optimize
+
+from . import mlm as mlm_model
 
 PI = float(np.pi)
 
@@ -58,86 +59,52 @@ def campbell_weynberg(s_over_d):
 
 #: s/D at which Wagner's contact point reaches the cylinder's equator (c = R): the MLM's end
 MLM_LAST_S_OVER_D = 0.5 * (1.0 - 2.0 / PI)
-#: Gauss-Legendre nodes and weights on (0, 1) for the integrals over theta in (0, pi/2)
-_GL_NODES, _GL_WEIGHTS = np.polynomial.legendre.leggauss(64)
-_GL_X, _GL_W = 0.5 * (_GL_NODES + 1.0), 0.5 * _GL_WEIGHTS
 
 
-def _circle(x, R):
-    """(f, f') of the circle's lower half, keel at 0: f = R - sqrt(R^2 - x^2)."""
-    r = np.sqrt(R * R - x * x)
-    return R - r, x / r
+def _circle_f(x):
+    return 1.0 - np.sqrt(1.0 - x * x)
+
+
+def _circle_fx(x):
+    return x / np.sqrt(1.0 - x * x)
+
+
+#: the unit circle's lower half, keel at 0: f = 1 - sqrt(1 - x^2) (lengths in R)
+UNIT_CIRCLE = mlm_model.Profile(f=_circle_f, fx=_circle_fx, x_max=1.0)
 
 
 def wagner_contact(s, R=1.0):
     """Wagner's wetted half-width c and dc/ds of a circle of radius R at keel depth s (s/D below
-    ``MLM_LAST_S_OVER_D``): int_0^{pi/2} f(c sin t) dt = (pi/2) s (Wagner 1932), and by its
-    derivative dc/ds = (pi/2) / int_0^{pi/2} f'(c sin t) sin t dt. Gauss-Legendre in t."""
-    t = 0.5 * PI * _GL_X
-    wetted = lambda c: 0.5 * PI * float(np.dot(_GL_W, _circle(c * np.sin(t), R)[0]))  # noqa: E731
+    ``MLM_LAST_S_OVER_D``; ``theory.mlm.wagner_contact``)."""
     if not 0.0 < s < 2.0 * R * MLM_LAST_S_OVER_D:
         raise ValueError(f"s = {s!r}: Wagner's contact exists for 0 < s/D < {MLM_LAST_S_OVER_D:.4f}")
-    c = optimize.brentq(lambda c: wetted(c) - 0.5 * PI * s, 0.0, R * (1.0 - 1e-12), xtol=1e-14 * R)
-    slope_integral = 0.5 * PI * float(np.dot(_GL_W, _circle(c * np.sin(t), R)[1] * np.sin(t)))
-    return c, 0.5 * PI / slope_integral
+    c, dc = mlm_model.wagner_contact(UNIT_CIRCLE, s / R)
+    return c * R, dc
 
 
 def mlm_pressure(x, s, R=1.0):
     """MLM pressure p / (rho V^2) on the circle at |x| < c, keel depth s, constant speed V
-    (Korobkin 2004; the wedge's derivation in ``theory.wagner._mlm_cp`` with a curved body):
+    (Korobkin 2004; ``theory.mlm.pressure``):
 
         p / (rho V^2) = c (dc/ds) / sqrt(c^2 - x^2) - 1/2 [1 + x^2 / ((c^2 - x^2)(1 + f'(x)^2))].
     """
-    c, dc = wagner_contact(s, R)
-    x = np.asarray(x, float)
-    _, fx = _circle(np.minimum(np.abs(x), c), R)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        root = np.sqrt(c * c - x * x)
-        p = c * dc / root - 0.5 * (1.0 + x * x / (root * root * (1.0 + fx * fx)))
-    return np.where(np.abs(x) < c, p, np.nan)
+    if not 0.0 < s < 2.0 * R * MLM_LAST_S_OVER_D:
+        raise ValueError(f"s = {s!r}: Wagner's contact exists for 0 < s/D < {MLM_LAST_S_OVER_D:.4f}")
+    return mlm_model.pressure(UNIT_CIRCLE, np.asarray(x, float) / R, s / R)
 
 
-def mlm_probe_pressure(arc, tau, *, radius, speed, rho=1000.0):
-    """The MLM's pressure (Pa) at the point ``arc`` (m) along the circle from the keel, at
-    ``tau`` (s, array) after the keel meets the water at constant ``speed``: ``mlm_pressure`` at
-    x = R sin(arc / R) times rho V^2, where x < c; NaN where the model has no value (dry,
-    tau <= 0, or s/D past ``MLM_LAST_S_OVER_D``). Negative near the contact point, where the
-    model fails (its force leaves that part out)."""
+def profile(radius: float) -> mlm_model.Profile:
+    """The circle of ``radius`` (m) as ``theory.mlm``'s profile, keel at 0."""
     R = float(radius)
-    x = R * math.sin(min(abs(float(arc)) / R, 0.5 * PI))
-    out = []
-    for t in np.atleast_1d(np.asarray(tau, float)):
-        s = speed * t
-        if not 0.0 < s < 2.0 * R * MLM_LAST_S_OVER_D:
-            out.append(np.nan)
-            continue
-        out.append(rho * speed * speed * float(mlm_pressure(x / R, s / R)))  # lengths in R
-    return np.array(out)
+    return mlm_model.Profile(f=lambda x: R * _circle_f(x / R), fx=lambda x: _circle_fx(x / R), x_max=R)
 
 
 def mlm(s_over_d):
     """Cs = F / (0.5 rho V^2 D) of the MLM (Korobkin 2004) at constant speed: the pressure
-    ``mlm_pressure`` integrated over the wetted part where it is positive (Korobkin's cut; it
-    falls to -inf at the contact point), in x = c sin t, which removes the inverse square root.
+    ``mlm_pressure`` integrated over the wetted part where it is positive (``theory.mlm.force``).
     NaN outside 0 < s/D < ``MLM_LAST_S_OVER_D``. Tends to Wagner's 2 pi as s/D -> 0."""
-    out = []
-    for sd in np.atleast_1d(np.asarray(s_over_d, float)):
-        if not 0.0 < sd < MLM_LAST_S_OVER_D:
-            out.append(np.nan)
-            continue
-        c, dc = wagner_contact(2.0 * sd)   # R = 1, D = 2, s = 2 s/D
-
-        def p_dx(t):  # p / (rho V^2) dx/dt at x = c sin t: c dc - c/2 [cos t + sin t tan t / (1 + f'^2)]
-            _, fx = _circle(c * np.sin(t), 1.0)
-            return c * dc - 0.5 * c * (np.cos(t) + np.sin(t) * np.tan(t) / (1.0 + fx * fx))
-
-        if p_dx(0.0) <= 0.0:   # near c = R: dc/ds -> 0 and no pressure is left positive
-            out.append(0.0)
-            continue
-        t_star = optimize.brentq(p_dx, 0.0, 0.5 * PI * (1.0 - 1e-12), xtol=1e-14)
-        force = 2.0 * t_star * float(np.dot(_GL_W, p_dx(t_star * _GL_X)))  # F / (rho V^2 R), both sides
-        out.append(force)                                                  # = F / (0.5 rho V^2 D)
-    out = np.array(out)
+    out = np.array([mlm_model.force(UNIT_CIRCLE, 2.0 * sd) if 0.0 < sd < MLM_LAST_S_OVER_D else np.nan
+                    for sd in np.atleast_1d(np.asarray(s_over_d, float))])   # F/(rho V^2 R) = Cs
     return out if np.ndim(s_over_d) else float(out[0])
 
 

@@ -243,7 +243,8 @@ def _fig_cylinder(fig_dir, plan, records):
         ax.plot(sd, cs, style, color=f"C{k}", lw=1.3, label=f"slamsph, {what}, dx = {dx * 1000:g} mm (1 ms average)")
     s = np.linspace(0.0, 0.5, 300)
     ax.plot(s, cyl.campbell_weynberg(s), "k--", lw=1.5, label="Campbell & Weynberg (1980) fit")
-    mlm_curve(ax, cyl)
+    case = plan.runs[done[0][1]].case
+    mlm_curve(ax, case.mlm_profile(), breadth=case.breadth)
     ax.plot(s, cyl.von_karman(s), "b:", lw=1.2, label="von Karman (1929)")
     ax.axhline(2 * math.pi, color="g", ls="-.", lw=1, label="Wagner (1932), s -> 0")
     ax.axvspan(*CS_WINDOW, color="y", alpha=0.12, label="compared with Campbell & Weynberg")
