@@ -22,18 +22,24 @@ def run_title(case) -> str:
     return f"{what}, {how}, dx = {case.dx * 1000:g} mm"
 
 
+def _mlm_solid_depth(profile) -> float:
+    """The keel depth (m) to which the model is drawn solid: the same share of its range as the
+    cylinder's comparison (s/D to ``signals.CS_MLM_WINDOW[1]`` of its 0.18)."""
+    from ..signals import CS_MLM_WINDOW
+    from ..theory.cylinder import MLM_LAST_S_OVER_D
+
+    return profile.last_depth * CS_MLM_WINDOW[1] / MLM_LAST_S_OVER_D
+
+
 def mlm_curve(ax, profile, *, breadth: float) -> None:
     """Cs of the modified Logvinovich model (``theory.mlm``) of ``profile`` against s/D (D =
-    ``breadth``): solid over the same share of the model's range as the cylinder's comparison
-    (s/D to ``signals.CS_MLM_WINDOW[1]`` of its 0.18), dotted to the model's end, where the
-    contact nears the profile's widest point and the force collapses."""
-    from ..signals import CS_MLM_WINDOW
+    ``breadth``): solid to ``_mlm_solid_depth``, dotted to the model's end, where the contact
+    nears the profile's widest point and the force collapses."""
     from ..theory import mlm
-    from ..theory.cylinder import MLM_LAST_S_OVER_D
 
     end = profile.last_depth / breadth
     s = np.linspace(1e-4 * end, end * (1 - 1e-4), 300)
-    on = s <= end * CS_MLM_WINDOW[1] / MLM_LAST_S_OVER_D
+    on = s <= _mlm_solid_depth(profile) / breadth
     cs = mlm.slamming_coefficient(profile, s, breadth)
     ax.plot(s[on], cs[on], "m-", lw=1.5, label="modified Logvinovich model (Korobkin 2004): 2D, no gravity")
     ax.plot(s[~on], cs[~on], "m:", lw=1, label="the model near its end (contact near the widest point)")
@@ -99,14 +105,12 @@ def probe_plot(case, run_dir: Path) -> Path | None:
 def _mlm_probe_line(ax, case, profile, s, *, t_impact, t_end, color) -> None:
     """The modified Logvinovich model's pressure at the probe s (m of arc from the keel) while it
     is positive, over the part of the model's range ``mlm_curve`` draws solid."""
-    from ..signals import CS_MLM_WINDOW
     from ..theory import mlm
-    from ..theory.cylinder import MLM_LAST_S_OVER_D
 
     x = float(case.section.at(np.array([s]))[0][0])
     if x > profile.x_max:
         return
-    t_last = min(t_end, t_impact + profile.last_depth * CS_MLM_WINDOW[1] / MLM_LAST_S_OVER_D / case.velocity)
+    t_last = min(t_end, t_impact + _mlm_solid_depth(profile) / case.velocity)
     tt = np.linspace(t_impact, t_last, 600)
     p = mlm.probe_pressure(profile, x, tt - t_impact, speed=case.velocity, rho=case.scheme.rho0)
     ax.plot(tt, np.where(p >= 0, p, np.nan) / 1e3, "--", lw=1.2, color=color,

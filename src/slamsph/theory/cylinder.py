@@ -76,8 +76,6 @@ UNIT_CIRCLE = mlm_model.Profile(f=_circle_f, fx=_circle_fx, x_max=1.0)
 def wagner_contact(s, R=1.0):
     """Wagner's wetted half-width c and dc/ds of a circle of radius R at keel depth s (s/D below
     ``MLM_LAST_S_OVER_D``; ``theory.mlm.wagner_contact``)."""
-    if not 0.0 < s < 2.0 * R * MLM_LAST_S_OVER_D:
-        raise ValueError(f"s = {s!r}: Wagner's contact exists for 0 < s/D < {MLM_LAST_S_OVER_D:.4f}")
     c, dc = mlm_model.wagner_contact(UNIT_CIRCLE, s / R)
     return c * R, dc
 
@@ -88,8 +86,6 @@ def mlm_pressure(x, s, R=1.0):
 
         p / (rho V^2) = c (dc/ds) / sqrt(c^2 - x^2) - 1/2 [1 + x^2 / ((c^2 - x^2)(1 + f'(x)^2))].
     """
-    if not 0.0 < s < 2.0 * R * MLM_LAST_S_OVER_D:
-        raise ValueError(f"s = {s!r}: Wagner's contact exists for 0 < s/D < {MLM_LAST_S_OVER_D:.4f}")
     return mlm_model.pressure(UNIT_CIRCLE, np.asarray(x, float) / R, s / R)
 
 
@@ -101,11 +97,10 @@ def profile(radius: float) -> mlm_model.Profile:
 
 def mlm(s_over_d):
     """Cs = F / (0.5 rho V^2 D) of the MLM (Korobkin 2004) at constant speed: the pressure
-    ``mlm_pressure`` integrated over the wetted part where it is positive (``theory.mlm.force``).
-    NaN outside 0 < s/D < ``MLM_LAST_S_OVER_D``. Tends to Wagner's 2 pi as s/D -> 0."""
-    out = np.array([mlm_model.force(UNIT_CIRCLE, 2.0 * sd) if 0.0 < sd < MLM_LAST_S_OVER_D else np.nan
-                    for sd in np.atleast_1d(np.asarray(s_over_d, float))])   # F/(rho V^2 R) = Cs
-    return out if np.ndim(s_over_d) else float(out[0])
+    ``mlm_pressure`` integrated over the wetted part where it is positive
+    (``theory.mlm.slamming_coefficient``). NaN outside 0 < s/D < ``MLM_LAST_S_OVER_D``. Tends to
+    Wagner's 2 pi as s/D -> 0."""
+    return mlm_model.slamming_coefficient(UNIT_CIRCLE, s_over_d, 2.0)
 
 
 def buoyancy_cs(s_over_d, *, diameter, speed, gravity=9.81):
