@@ -90,8 +90,9 @@ def probe_peak(t: np.ndarray, p: np.ndarray, *, window: float = MOVING_AVERAGE_S
 
 def probe_peaks(t: np.ndarray, columns: dict, scale: float) -> dict:
     """summary.json entries of the probe columns ``p_<name>`` (Pa): peak_p_<name>,
-    peak_p_<name>_t, peak_cp_<name> (the peak over ``scale`` = 0.5 rho V^2), peak_p_raw_<name>,
-    peak_p_raw_<name>_t, wet_from_<name>, and probe_peak_method."""
+    peak_p_<name>_t, peak_cp_<name> (the peak over ``scale`` = 0.5 rho V^2; None where the scale
+    is 0, a body that meets the water at rest), peak_p_raw_<name>, peak_p_raw_<name>_t,
+    wet_from_<name>, and probe_peak_method."""
     out = {}
     for col, p in columns.items():
         if not col.startswith("p_"):
@@ -102,7 +103,7 @@ def probe_peaks(t: np.ndarray, columns: dict, scale: float) -> dict:
         name = col[2:]
         out[f"peak_{col}"] = pk.value
         out[f"peak_{col}_t"] = pk.t
-        out[f"peak_cp_{name}"] = None if pk.value is None else pk.value / scale
+        out[f"peak_cp_{name}"] = None if pk.value is None or not scale > 0 else pk.value / scale
         out[f"peak_p_raw_{name}"] = pk.raw_max
         out[f"peak_p_raw_{name}_t"] = pk.raw_max_t
         out[f"wet_from_{name}"] = pk.wet_from

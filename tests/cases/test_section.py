@@ -39,6 +39,19 @@ def test_cylinder_entry_smoke_and_slamming_coefficient(tmp_path):
     assert {"slamming_coefficient.png", "probes.png"} <= {q.name for q in res.plots}
 
 
+def test_entry_from_rest_on_a_velocity_table_completes_its_summary(tmp_path):
+    # the keel at the water at t = 0, the speed ramped from 0: cp has no scale at the impact
+    # (0.5 rho V^2 = 0), which once crashed the summary after the run, leaving no summary.json
+    case = SectionEntry(dx=0.02, symmetric=True, t_end=0.01, gap=0.0, velocity_table_t=(0.0, 0.004, 1.0),
+                        velocity_table_v=(0.0, 2.0, 2.0)).validate()
+    res = run_case(case, tmp_path / "ramp", quiet=True)
+    s = json.loads((tmp_path / "ramp" / "summary.json").read_text())
+    assert s["status"] == "completed" and s["impact_time"] == 0.0
+    assert s.get("peak_cp_s0") is None and s["peak_p_s0"] is not None
+    # the model of a constant-speed entry is not drawn for a ramp
+    assert case.mlm_profile() is None and {"slamming_coefficient.png", "probes.png"} <= {q.name for q in res.plots}
+
+
 def test_ship_section_from_offsets_and_free_fall(tmp_path):
     offsets = tmp_path / "section.csv"
     # a V-bottom (deadrise 20 deg at the keel) flaring to vertical sides, 0.24 m wide, 0.12 m high
