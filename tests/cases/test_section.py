@@ -48,6 +48,7 @@ def test_entry_from_rest_on_a_velocity_table_completes_its_summary(tmp_path):
     s = json.loads((tmp_path / "ramp" / "summary.json").read_text())
     assert s["status"] == "completed" and s["impact_time"] == 0.0
     assert s.get("peak_cp_s0") is None and s["peak_p_s0"] is not None
+    assert "cs_cw_mean_rel_error" not in s   # the references are of a constant-speed entry
     # the model of a constant-speed entry is not drawn for a ramp
     assert case.mlm_profile() is None and {"slamming_coefficient.png", "probes.png"} <= {q.name for q in res.plots}
 

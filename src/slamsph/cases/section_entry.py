@@ -278,7 +278,7 @@ class SectionEntry(EntryMotion, Case):
     def summary_extra(self, run_dir, sim):
         pr = read_csv(Path(run_dir) / "probes.csv")
         out = probe_peaks(pr["t"], pr, 0.5 * self.scheme.rho0 * self.impact_speed() ** 2)
-        if self.shape == "cylinder" and self.motion == "imposed":
+        if self.shape == "cylinder" and self.mlm_profile() is not None:  # upright, straight down, constant speed
             out.update(cylinder_cs_metrics(self, run_dir))
         return out
 
