@@ -340,6 +340,7 @@ def test_cylinder_runs_without_gravity():
     """The cylinder's references, Campbell & Weynberg's fit of the slamming force and the 2D
     modified Logvinovich model (Korobkin 2004), hold no buoyancy: the validation's cylinders, the
     seed's and the default's, run without gravity, the default's with the targets' scheme."""
+    from slamsph.cases import SectionEntry
     from slamsph.validation.options import TARGET_SCHEME
 
     plan = P.build_plan("full")
@@ -348,6 +349,8 @@ def test_cylinder_runs_without_gravity():
         assert plan.runs[key].case.scheme.gravity == 0.0
     for _, key in plan.cylinder_default:
         assert plan.runs[key].case.scheme == TARGET_SCHEME
+        # its probes read as a user's run reads them (a probe dry until the water reaches it)
+        assert plan.runs[key].case.pressure_readout == SectionEntry.pressure_readout == "reaction"
 
 
 def test_targets_rung_runs_without_gravity_in_an_echo_free_tank():

@@ -299,7 +299,8 @@ def add_pressure_study(plan: Plan, m: dict) -> None:
                           "echo-free tank"))
             for dx in m["default_res_dx"]]
     for dx in m["cyl_dx"]:
-        case = dataclasses.replace(cylinder_case(dx), scheme=TARGET_SCHEME)
+        case = dataclasses.replace(cylinder_case(dx), scheme=TARGET_SCHEME,
+                                   pressure_readout=SectionEntry.pressure_readout)  # the package's read-out
         plan.cylinder_default.append((dx, plan.add(f"default_cylinder_dx{_dx_tag(dx)}", case,
                                                    f"cylinder D = 0.2 m, dx = {dx * 1000:g} mm, default scheme "
                                                    "without gravity")))
