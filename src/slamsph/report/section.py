@@ -10,7 +10,7 @@ import numpy as np
 
 from ..io.files import read_csv
 from .style import new_figure, save
-from .wedge import echo_line
+from .wedge import echo_line, impact_line
 
 
 def run_title(case) -> str:
@@ -83,15 +83,14 @@ def probe_plot(case, run_dir: Path) -> Path | None:
     d = read_csv(run_dir / "probes.csv")
     fig, ax = new_figure(7.5, 4.2)
     t = case.impact_time()
+    t_max = float(d["t"].max()) if d["t"].size else None
     profile = case.mlm_profile()
     mlm_probes = profile is not None
     for k, s in enumerate(case.probes_s):
         ax.plot(d["t"], d[f"p_s{s:g}"] / 1e3, "-", lw=1, color=f"C{k}", label=f"probe s = {s * 100:g} cm from the keel")
         if mlm_probes:
-            _mlm_probe_line(ax, case, profile, s, t_impact=t, t_end=float(d["t"].max()) if d["t"].size else t,
-                            color=f"C{k}")
-    ax.axvline(t, color="gray", lw=0.8, ls=":", label=f"impact: the keel reaches the water (t = {t:.4g} s)")
-    echo_line(ax, case, float(d["t"].max()) if d["t"].size else None)
+            _mlm_probe_line(ax, case, profile, s, t_impact=t, t_end=t if t_max is None else t_max, color=f"C{k}")
+    impact_line(ax, case, t_max)
     measured = np.array([np.nanmax(d[f"p_s{s:g}"], initial=0.0) for s in case.probes_s])
     if mlm_probes and measured.size and np.isfinite(measured).all() and measured.max() > 0:
         ax.set_ylim(top=1.3 * measured.max() / 1e3)   # the model's 1/sqrt(tau) at the keel's first contact

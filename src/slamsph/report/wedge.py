@@ -143,7 +143,7 @@ def probe_plot(case, run_dir: Path, sim_sol) -> Path | None:
     if t_knuckle is not None and d["t"].size and t_knuckle <= d["t"].max():
         ax.axvline(t_knuckle, color="r", ls=":", lw=0.8,
                    label=f"similarity: knuckle wetted, t = {t_knuckle:.4g} s (theory ends)")
-    _impact_line(ax, case, float(d["t"].max()) if d["t"].size else None)
+    impact_line(ax, case, float(d["t"].max()) if d["t"].size else None)
     ax.set_xlabel("t (s)")
     ax.set_ylabel("cp = p / (0.5 rho V^2)")
     ax.set_title(f"Probe pressures, {run_title(case)}", fontsize=9)
@@ -151,7 +151,7 @@ def probe_plot(case, run_dir: Path, sim_sol) -> Path | None:
     return save(fig, run_dir / "probes.png")
 
 
-def _impact_line(ax, case, t_max: float | None = None) -> None:
+def impact_line(ax, case, t_max: float | None = None) -> None:
     """The impact's time, and the tank's acoustic echo's where it comes before ``t_max``."""
     t = case.impact_time()
     point = "apex" if hasattr(case, "deadrise") else "keel"
@@ -261,7 +261,7 @@ def motion_panels(case, m, columns: dict):
         ax.plot(m["t"], m[col], "k-", lw=1)
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
-        _impact_line(ax, case)
+        impact_line(ax, case)
     axes[-1].set_xlabel("t (s)")
     return fig, axes
 
@@ -302,7 +302,7 @@ def _kpa_probes(case, run_dir, d, fig, ax, faces, title):
             if col in d:
                 ax.plot(d["t"], d[col] / 1e3, st, lw=1, color=f"C{k}",
                         label=f"slamsph probe {prefix.replace('_', ' face, ')}s = {s * 100:g} cm")
-    _impact_line(ax, case)
+    impact_line(ax, case)
     ax.set_xlabel("t (s)")
     ax.set_ylabel("p (kPa)")
     ax.set_title(title, fontsize=9)

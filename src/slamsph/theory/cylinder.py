@@ -30,8 +30,6 @@ F = d(m_a V)/dt = V^2 dm_a/ds:
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from . import mlm as mlm_model

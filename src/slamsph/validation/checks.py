@@ -157,13 +157,13 @@ def checks_section(d, plan, flat, records, figures=None) -> None:
                 d.img(figures[f"penetration{beta:g}"],
                       f"body force and spray root against V tau / dx, {beta:g} deg")
     if plan.cylinder_default:
-        rows = [[f"{dx * 1000:g} mm", flat.get(f"default_cylinder_dx{_dx_tag(dx)}.cs_mean_window"),
-                 _pct(flat.get(f"default_cylinder_dx{_dx_tag(dx)}.cs_cw_mean_rel_error")),
-                 _pct(flat.get(f"default_cylinder_dx{_dx_tag(dx)}.cs_cw_rms_rel_error")),
-                 _pass(flat.get(f"default_cylinder_dx{_dx_tag(dx)}.cs_cw_rms_rel_error"), CYLINDER_LIMIT),
-                 _pct(flat.get(f"default_cylinder_dx{_dx_tag(dx)}.cs_mlm_mean_rel_error")),
-                 _pct(flat.get(f"default_cylinder_dx{_dx_tag(dx)}.cs_mlm_rms_rel_error"))]
-                for dx, _ in plan.cylinder_default]
+        rows = []
+        for dx, _ in plan.cylinder_default:
+            q = f"default_cylinder_dx{_dx_tag(dx)}"
+            rows.append([f"{dx * 1000:g} mm", flat.get(f"{q}.cs_mean_window"), _pct(flat.get(f"{q}.cs_cw_mean_rel_error")),
+                         _pct(flat.get(f"{q}.cs_cw_rms_rel_error")),
+                         _pass(flat.get(f"{q}.cs_cw_rms_rel_error"), CYLINDER_LIMIT),
+                         _pct(flat.get(f"{q}.cs_mlm_mean_rel_error")), _pct(flat.get(f"{q}.cs_mlm_rms_rel_error"))])
         d.h(3, "Cylinder with the default scheme (target: Cs within 15% of Campbell & Weynberg 1980, "
                "as in DNV-RP-C205, over s/D = 0.05-0.4)")
         tank = plan.runs[plan.cylinder_default[0][1]].case

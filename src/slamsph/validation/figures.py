@@ -237,10 +237,10 @@ def _fig_cylinder(fig_dir, plan, records):
     if not done:
         return None
     fig, ax = new_figure(7.5, 4.8)
+    colour = {dx: f"C{k}" for k, dx in enumerate(sorted({d for d, *_ in done}, reverse=True))}  # one a resolution
     for dx, key, what, style in done:
         sd, cs = smoothed_cs(Path(records[key]["run_dir"]))
-        k = sorted({d for d, *_ in done}, reverse=True).index(dx)
-        ax.plot(sd, cs, style, color=f"C{k}", lw=1.3, label=f"slamsph, {what}, dx = {dx * 1000:g} mm (1 ms average)")
+        ax.plot(sd, cs, style, color=colour[dx], lw=1.3, label=f"slamsph, {what}, dx = {dx * 1000:g} mm (1 ms average)")
     s = np.linspace(0.0, 0.5, 300)
     ax.plot(s, cyl.campbell_weynberg(s), "k--", lw=1.5, label="Campbell & Weynberg (1980) fit")
     case = plan.runs[done[0][1]].case
