@@ -374,3 +374,34 @@ def test_targets_rung_runs_without_gravity_in_an_echo_free_tank():
         # the echo's front, measured at 0.87-0.92 of 2 x depth / c0 in the seed's tank at 30 deg
         assert 0.85 * 2.0 * c.depth / c0 > window and 0.85 * c.tank_width / c0 > window
         assert c.tank_height - c.depth == pytest.approx(1.0 - 0.5)  # the seed's air above the water
+
+
+def test_force_metrics_give_the_raw_samples_errors_beside_the_fit(tmp_path, th30):
+    """A force that swings +-10% about the theory's F = C rho V^3 tau (C: the similarity
+    solution's force coefficient, ``theory.similarity``): the fit over whole periods is the
+    theory's, the raw samples' RMS error is 0.1/sqrt(2) and the worst is 0.1 (signed)."""
+    case = P.wedge_case(30.0, 0.01)
+    c = th30["force_coefficient"]
+    tau = np.linspace(0.0, 0.02, 4001)
+    scale = case.scheme.rho0 * case.velocity ** 3 * tau
+    swing = 0.1 * np.sin(2 * np.pi * tau / 0.004)
+    fz = c * scale * (1.0 + swing)
+    _write_force_csv(tmp_path, tau, fz)
+    m = M.force_metrics(case, tmp_path, th30, 0.004, 0.02)
+    assert abs(m["cs_rel_error"]) < 0.01  # the fit averages the swing out
+    assert m["cs_samples_rms_rel_error"] == pytest.approx(0.1 / math.sqrt(2), rel=0.01)
+    assert abs(m["cs_samples_worst_rel_error"]) == pytest.approx(0.1, rel=1e-3)
+    # a steady 5% excess: the samples' errors equal the fit's
+    _write_force_csv(tmp_path, tau, 1.05 * c * scale)
+    m = M.force_metrics(case, tmp_path, th30, 0.004, 0.02)
+    assert m["cs_rel_error"] == pytest.approx(0.05, abs=1e-9)
+    assert m["cs_samples_rms_rel_error"] == pytest.approx(0.05, abs=1e-9)
+    assert m["cs_samples_worst_rel_error"] == pytest.approx(0.05, abs=1e-9)
+
+
+def _write_force_csv(folder, tau, fz):
+    """force.csv of a run with the vertical force fz at the times tau after impact (the other
+    columns as a run writes them; Cs is not read by the metrics)."""
+    rows = ["t,tau,Fz,Fz_pressure,Cs"] + [f"{t + 0.005:.10g},{t:.10g},{f:.12g},{f:.12g},nan"
+                                          for t, f in zip(tau.tolist(), fz.tolist())]
+    (folder / "force.csv").write_text("\n".join(rows) + "\n")

@@ -30,7 +30,9 @@ LADDER_METRICS = [
     ("probe_s0.02.noise_over_cpmax", "2 cm probe noise / cp_max", "pct"),
     ("wetted_rel_error", "spray root error (turnover point)", "pct"),
     ("wetted_rel_error_thickness", "root by thickness, error", "pct"),
-    ("cs_after_4ms_rel_error", "force coeff. error (tau >= 4 ms)", "pct"),
+    ("cs_after_4ms_rel_error", "force coeff. error, fit over tau >= 4 ms (an average in time)", "pct"),
+    ("cs_after_4ms_samples_rms_rel_error", "force coeff. error, RMS of the raw samples (tau >= 4 ms)", "pct"),
+    ("cs_after_4ms_samples_worst_rel_error", "force coeff. error, worst raw sample (tau >= 4 ms)", "pct"),
     ("particle_steps_per_second", "M particle-steps/s (as run)", "rate"),
 ]
 
@@ -68,7 +70,8 @@ def pressure_targets(angles) -> list[Target]:
                    f"{beta:g} deg: 2 cm probe noise (std about its 1 ms moving average) <= 5% of cp_max"),
             Target(f"{p}.wetted_rel_error", 0.05, f"{beta:g} deg: spray root within 5% (the free surface's turnover point, as the "
                    "theory defines it; mean of z/(V tau) over the comparison span)"),
-            Target(f"{p}.cs_after_4ms_rel_error", 0.03, f"{beta:g} deg: force coefficient within 3% (tau >= 4 ms)"),
+            Target(f"{p}.cs_after_4ms_rel_error", 0.03, f"{beta:g} deg: force coefficient within 3% (tau >= 4 ms; a least-squares "
+                   "fit in time, the raw samples' errors are in the ladder)"),
         ]
     return out
 

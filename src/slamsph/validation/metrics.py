@@ -46,7 +46,10 @@ slamming coefficient
     Cs = Fz/(rho V^3 tau) (force.csv, the boundary-particle force): least-squares fit of
     Fz = Cs rho V^3 tau over the span of the comparison times, against the theory's force
     coefficient; the same for the integrated face pressure (Fz_pressure); and the fit over
-    tau >= 4 ms to the last comparison time (``cs_after_4ms``).
+    tau >= 4 ms to the last comparison time (``cs_after_4ms``). A fit is an average in time:
+    the raw samples' own errors, Fz/(rho V^3 tau) of each sample against the theory's
+    coefficient, are given beside it (``cs_samples_rms_rel_error``, the RMS over the span,
+    and ``cs_samples_worst_rel_error``, the sample farthest from the theory, signed).
 wetted length
     mean of z_root/(V tau) (wetted.csv) over the span of the comparison times against the
     theory's zeta_spray_root and Wagner's pi/2 (Wagner 1932).
@@ -262,6 +265,8 @@ def probe_metrics(case, run_dir, th: dict, tau_max: float) -> dict:
 
 
 def force_metrics(case, run_dir, th: dict, tau_lo: float, tau_hi: float) -> dict:
+    """The force coefficient over tau_lo <= tau <= tau_hi (module docstring): the fit of each
+    force column and, of the body's force (Fz), the raw samples' errors."""
     d = read_csv(Path(run_dir) / "force.csv")
     sel = (d["tau"] >= tau_lo) & (d["tau"] <= tau_hi)
     x = case.scheme.rho0 * case.velocity ** 3 * d["tau"][sel]
@@ -275,7 +280,20 @@ def force_metrics(case, run_dir, th: dict, tau_lo: float, tau_hi: float) -> dict
         c = float(np.sum(f[ok] * x[ok]) / np.sum(x[ok] ** 2))
         out[key] = c
         out[f"{key}_rel_error"] = c / th["force_coefficient"] - 1.0
+    out.update(force_sample_errors(d["Fz"][sel], x, th["force_coefficient"]))
     return out
+
+
+def force_sample_errors(force: np.ndarray, scale: np.ndarray, coefficient: float) -> dict:
+    """The raw samples' errors of Fz/(rho V^3 tau) (``scale`` = rho V^3 tau > 0) against the
+    theory's ``coefficient``: their RMS and the farthest one, signed (None: fewer than 3
+    finite samples)."""
+    ok = np.isfinite(force) & (scale > 0)
+    if ok.sum() < 3:
+        return {"cs_samples_rms_rel_error": None, "cs_samples_worst_rel_error": None}
+    err = force[ok] / scale[ok] / coefficient - 1.0
+    return {"cs_samples_rms_rel_error": float(np.sqrt(np.mean(err ** 2))),
+            "cs_samples_worst_rel_error": float(err[np.argmax(np.abs(err))])}
 
 
 def wetted_metrics(case, run_dir, th: dict, tau_lo: float, tau_hi: float) -> dict:
@@ -372,6 +390,8 @@ def wedge_metrics(case, run_dir, th: dict) -> dict:
     flat.update(force_metrics(case, run_dir, th, tau_lo, tau_hi))
     after = force_metrics(case, run_dir, th, FORCE_AFTER_S, tau_hi)
     flat["cs_after_4ms"], flat["cs_after_4ms_rel_error"] = after["cs"], after["cs_rel_error"]
+    for key in ("cs_samples_rms_rel_error", "cs_samples_worst_rel_error"):
+        flat[key.replace("cs_", "cs_after_4ms_", 1)] = after[key]
     flat.update(wetted_metrics(case, run_dir, th, tau_lo, tau_hi))
     return {"metrics": flat, "times": per_time, "profiles": profiles, "probes": series,
             "tau_window": (tau_lo, tau_hi)}
