@@ -122,7 +122,8 @@ def tank_walls(length: float, height: float, dx: float, layers: int) -> Lattice:
     return Lattice(walls.x, walls.y, walls.area, nx, ny)
 
 
-def wedge_body(deadrise_deg: float, breadth: float, dx: float, layers: int, *, centreline: bool = True) -> Lattice:
+def wedge_body(deadrise_deg: float, breadth: float, dx: float, layers: int, *, centreline: bool = True,
+               inset: float = 0.0) -> Lattice:
     """Boundary particles of a symmetric wedge, in coordinates relative to its apex (0, 0).
 
     Each face (from the apex to the knuckle at half-breadth, height (b/2) tan(beta)) carries
@@ -133,7 +134,9 @@ def wedge_body(deadrise_deg: float, breadth: float, dx: float, layers: int, *, c
     particle per unstaggered layer, so they do not overlap. With ``centreline=False`` no
     particle lies on the centre line (every layer starts half a spacing from it, unstaggered):
     the lattice is then symmetric by mirroring, as a half-domain run with a symmetry plane needs.
-    A closed lid of ``layers`` horizontal rows under the top keeps fluid out of the hollow."""
+    A closed lid of ``layers`` horizontal rows under the top keeps fluid out of the hollow.
+    ``inset`` (in dx, >= 0) moves every face layer that much further inside the face: the first
+    then lies (0.5 + inset) dx inside it (``WedgeEntry.face_inset``)."""
     beta = math.radians(deadrise_deg)
     half = 0.5 * breadth
     top = half * math.tan(beta)
@@ -141,7 +144,7 @@ def wedge_body(deadrise_deg: float, breadth: float, dx: float, layers: int, *, c
     cb, sb = math.cos(beta), math.sin(beta)
     xs, ys = [], []
     for k in range(layers):
-        d = (k + 0.5) * dx
+        d = (k + 0.5 + inset) * dx
         shift = 0.5 * dx if (k % 2 == 1 or not centreline) else 0.0
         s_c = d * math.tan(beta)  # where this layer's line crosses the centre line
         s = s_c + shift + np.arange(0.0, face_len, dx)
@@ -165,7 +168,7 @@ def wedge_body(deadrise_deg: float, breadth: float, dx: float, layers: int, *, c
         half_row = np.arange(0.0 if centreline else 0.5 * dx, xmax + 1e-12, dx)
         xl = np.concatenate([-half_row[half_row > 0][::-1], half_row])
         dist = (xmax - np.abs(xl)) * sb  # distance to the nearest face
-        keep = dist >= layers * dx - 1e-12
+        keep = dist >= (layers + inset) * dx - 1e-12
         lid_x.append(xl[keep])
         lid_y.append(np.full(int(keep.sum()), y))
     if lid_x:

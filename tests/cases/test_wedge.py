@@ -143,6 +143,8 @@ def test_boundary_force_matches_integrated_face_pressure(coarse_runs):
     (dict(dx=0.05), "particles along"),
     (dict(t_end=0.001), "impact"),
     (dict(breadth=2.0), "breadth"),
+    (dict(face_inset=-0.1), "face_inset"),
+    (dict(face_inset=1.5), "face_inset"),
 ])
 def test_bad_wedge_input(kw, match):
     with pytest.raises(ConfigError, match=match):

@@ -98,6 +98,13 @@ class WedgeEntry(EntryMotion, Case):
                         particles; forces are reported for the whole wedge, 2x the half)
     wedge_centreline    wedge lattice with particles on the centre line (False: mirror-
                         symmetric lattice, always used by symmetric runs)
+    face_inset          the wedge's particles this many dx further inside its faces than the
+                        usual half spacing, in [0, 1]; 0: the seed's lattice. A dynamic boundary
+                        holds the fluid off: at 30 deg, dx = 1.6 mm, the first fluid layer sits
+                        1.2 dx outside the face instead of 0.5 dx, so the body acts 0.7 dx larger
+                        (the force starts 1 dx of travel before the apex reaches the water, and
+                        is 10-30% high to tau = 6 ms). 0.7 takes that out (README, "Body
+                        pressure"); the faces, probes and theory stay on the geometric face
     """
 
     name: ClassVar[str] = "wedge"
@@ -124,6 +131,7 @@ class WedgeEntry(EntryMotion, Case):
     n_face_points: int = 60
     symmetric: bool = False
     wedge_centreline: bool = True
+    face_inset: float = 0.0
 
     # -- validation -----------------------------------------------------------------------
     def validate(self):
@@ -142,6 +150,7 @@ class WedgeEntry(EntryMotion, Case):
         _check_positive("probe_offset", self.probe_offset, allow_zero=True)
         _check_positive("probe_footprint", self.probe_footprint, allow_zero=True)
         _check_positive("root_thickness", self.root_thickness, allow_zero=True)
+        _check_range("face_inset", self.face_inset, 0.0, 1.0, lo_open=False, hi_open=False)
         _check_choice("pressure_readout", self.pressure_readout, READOUTS)
         if self.depth >= self.tank_height:
             raise ConfigError(f"depth = {self.depth} m must be below tank_height = {self.tank_height} m")
@@ -258,7 +267,8 @@ class WedgeEntry(EntryMotion, Case):
         fluid = block(xm if self.symmetric else 0.0, self.tank_width, 0.0, self.depth, self.dx)
         walls = tank_walls(self.tank_width, self.tank_height, self.dx, layers)
         wedge = wedge_body(self.deadrise, self.breadth, self.dx, layers,
-                           centreline=self.wedge_centreline and not self.symmetric)
+                           centreline=self.wedge_centreline and not self.symmetric,
+                           inset=self.face_inset)
         mirror = None
         if self.symmetric:
             walls, wedge, mirror = self.half_domain(walls, wedge)
