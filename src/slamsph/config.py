@@ -16,6 +16,7 @@ DIFFUSIONS = ("none", "molteni", "fourtakas", "riemann", "antuono")
 PRESSURES = ("standard", "riemann", "tic")
 INTEGRATOR_NAMES = ("predictor-corrector", "symplectic")
 SHIFTINGS = ("none", "fickian", "delta-plus")
+SHIFT_SURFACES = ("none", "tangential")
 WALLS = ("dynamic", "adami")
 RIEMANN_WALLS = ("pair", "normal")
 WALL_VELOCITIES = ("wall", "free-slip", "no-slip")
@@ -146,6 +147,10 @@ class SchemeConfig:
     shift_coef      A of the shifting (dimensionless), >= 0 (DualSPHysics: 2)
     shift_fs_threshold  div r below which a particle counts as at the free surface and is not
                     shifted (2 in the bulk in 2D; DualSPHysics: 1.5)
+    shift_surface   with shifting = 'fickian', the free-surface particles' shift: 'none' (the
+                    default: not shifted) or 'tangential' (its part tangent to the surface, so
+                    the surface's particles rearrange along it without leaving it;
+                    ``slamsph.physics.shifting``)
     integrator      'predictor-corrector' (Monaghan 1989, the seed's) or 'symplectic' (position
                     Verlet, as in DualSPHysics; one force evaluation per step either way)
     wall            how boundary particles get their pressure: 'dynamic' (the seed's dynamic
@@ -190,6 +195,7 @@ class SchemeConfig:
     shifting: str = "none"
     shift_coef: float = 2.0
     shift_fs_threshold: float = 1.5
+    shift_surface: str = "none"
     wall: str = "dynamic"
     wall_velocity: str = "wall"
     backend: str = "cpu"
@@ -231,6 +237,10 @@ class SchemeConfig:
         _check_choice("scheme.backend", self.backend, BACKENDS)
         _check_choice("scheme.integrator", self.integrator, INTEGRATOR_NAMES)
         _check_choice("scheme.shifting", self.shifting, SHIFTINGS)
+        _check_choice("scheme.shift_surface", self.shift_surface, SHIFT_SURFACES)
+        if self.shift_surface != "none" and self.shifting != "fickian":
+            raise ConfigError(f"scheme.shift_surface = {toml_value(self.shift_surface)} needs scheme.shifting = "
+                              f"\"fickian\" (scheme.shifting = {toml_value(self.shifting)})")
         _check_choice("scheme.wall", self.wall, WALLS)
         _check_choice("scheme.wall_velocity", self.wall_velocity, WALL_VELOCITIES)
         _check_positive("scheme.shift_coef", self.shift_coef, allow_zero=True)

@@ -112,7 +112,8 @@ class Scheme:
         if cfg.density_filter != "none":
             out.append(f"{cfg.density_filter} filter every {cfg.filter_every}")
         if cfg.shifting == "fickian":
-            out.append(f"fickian particle shifting (A={cfg.shift_coef})")
+            out.append(f"fickian particle shifting (A={cfg.shift_coef}"
+                       + (", tangential at the free surface)" if cfg.shift_surface == "tangential" else ")"))
         elif cfg.shifting == "delta-plus":
             out.append("delta-plus particle shifting (Sun et al. 2017, tangential near the free surface)")
         if cfg.wall != "dynamic":
@@ -193,7 +194,8 @@ def build_scheme(config: SchemeConfig, *, dx: float | None = None, c0: float | N
         if config.density_filter != "none"
         else None
     )
-    shift = (cpu_cells.make_shifting_loop(kernel.w, kernel.fw, kernel.support, config.shifting == "delta-plus")
+    shift = (cpu_cells.make_shifting_loop(kernel.w, kernel.fw, kernel.support, config.shifting == "delta-plus",
+                                          config.shift_surface == "tangential")
              if config.shifting != "none" else None)
     wall = None
     if config.wall == "adami":

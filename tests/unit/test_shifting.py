@@ -97,3 +97,40 @@ def test_delta_plus_shifting_moves_particles_near_the_surface_only_along_it():
         assert np.mean(dot) < 0, kind  # the bulk is shifted back toward the lattice
     assert out["fickian"] > 0.3, out  # pushed out through the surface
     assert abs(out["delta-plus"]) < 0.5 * out["fickian"], out
+
+
+def test_tangential_surface_shift_moves_the_free_surface_along_itself():
+    """shift_surface = 'tangential': a free-surface particle of a perturbed block gets its shift's
+    part tangent to the surface. On the block's top surface (outward normal +y) the shifts are
+    then horizontal: their vertical part is small against the horizontal one, while the plain
+    Fickian shift leaves those particles unshifted; the bulk's shifts are the same either way."""
+    shifts = {}
+    for surface in ("none", "tangential"):
+        sim, lat, d = _perturbed(amp=0.05)
+        sim.config = SchemeConfig(gravity=0.0, c0=20.0, shifting="fickian", shift_surface=surface)
+        sim.scheme = build_scheme(sim.config)
+        order = np.argsort(sim.particles.pid)
+        sx, sy = _shifts(sim, 2e-4)
+        shifts[surface] = (sx[order], sy[order])
+    top = (lat.y > 0.3 - DX) & (lat.x > 3 * DX) & (lat.x < 0.3 - 3 * DX)
+    inner = (lat.x > 4 * DX) & (lat.x < 0.3 - 4 * DX) & (lat.y > 4 * DX) & (lat.y < 0.3 - 4 * DX)
+    sx0, sy0 = shifts["none"]
+    sx1, sy1 = shifts["tangential"]
+    assert np.mean((sx0[top] == 0) & (sy0[top] == 0)) > 0.95  # the default spares the surface
+    moved = np.hypot(sx1[top], sy1[top]) > 0
+    assert moved.mean() > 0.9
+    # along the surface: the normal (vertical) part is a small fraction of the shift
+    assert np.mean(np.abs(sy1[top][moved])) < 0.2 * np.mean(np.abs(sx1[top][moved]))
+    assert np.array_equal(sx0[inner], sx1[inner]) and np.array_equal(sy0[inner], sy1[inner])
+
+
+def test_tangential_surface_shift_needs_fickian_shifting():
+    import pytest
+
+    from slamsph.config import ConfigError
+
+    with pytest.raises(ConfigError, match="shift_surface"):
+        SchemeConfig(shifting="delta-plus", shift_surface="tangential").validate()
+    with pytest.raises(ConfigError, match="shift_surface"):
+        SchemeConfig(shifting="fickian", shift_surface="normal").validate()
+    SchemeConfig(shifting="fickian", shift_surface="tangential").validate()

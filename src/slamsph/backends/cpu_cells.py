@@ -148,13 +148,15 @@ def make_density_gradient_loop(fw_fn, support):
 
 
 @lru_cache(maxsize=None)
-def make_shifting_loop(w_fn, fw_fn, support, delta_plus=False):
+def make_shifting_loop(w_fn, fw_fn, support, delta_plus=False, surface_tangential=False):
     """Particle shifting (``slamsph.physics.shifting``): writes the shift of every fluid particle
     to (sx, sy) (zero for boundary and free-surface particles): Fickian (Lind et al. 2012,
     ``scale`` = -A h dt, times |u_i|) or, with ``delta_plus``, that of Sun et al. (2017)
     (``scale`` = -CFL Ma (2h)^2) with its free-surface treatment: a first pass flags the
     free-surface particles (div r below the threshold), the second projects the shift of a
-    particle with a flagged neighbour on the surface's tangent."""
+    particle with a flagged neighbour on the surface's tangent. With ``surface_tangential``
+    (Fickian only) a free-surface particle gets its shift's part tangent to the surface instead
+    of none."""
     from ..physics.shifting import shift_weight, surface_projected
 
     @njit(parallel=True)
@@ -224,6 +226,9 @@ def make_shifting_loop(w_fn, fw_fn, support, delta_plus=False):
                     if delta_plus and surface[j]:
                         near = True
             if div < fs_threshold:
+                if surface_tangential and not delta_plus:
+                    speed = math.sqrt(u[i] * u[i] + v[i] * v[i])
+                    sx[i], sy[i] = surface_projected(scale * speed * cx, scale * speed * cy, nx, ny, True)
                 continue
             if delta_plus:
                 sx[i], sy[i] = surface_projected(scale * cx, scale * cy, nx, ny, near)

@@ -11,6 +11,12 @@ The (1 + R (W/W(dx))^n) factor is the anti-clustering term of Monaghan (2000). N
 surface the concentration gradient is not a sign of disorder, so particles there are not
 shifted: a particle is at the free surface when div r_i = -sum_j (m_j / rho_j) r_ij . grad_i W_ij
 (2 in the bulk in 2D) falls below ``shift_fs_threshold`` (DualSPHysics' ShiftTFS, 1.5 in 2D).
+With ``shift_surface = 'tangential'`` a free-surface particle gets instead its shift's part
+tangent to the surface, (I - n n) delta r_i with the outward normal n_i of the delta-plus
+treatment below (our variant; measured on the 30 deg wedge at dx = 1.6 mm with
+``WedgeEntry.face_inset = 0.7``, it halves the swing of the body force: the raw samples' RMS
+error 5.0% against 11.1%, README "Body pressure"): the surface's particles rearrange along it,
+so the water's top layer does not stay one chain of particles bunching at a wedge's spray root.
 Boundary particles take part in the sums (they keep fluid particles from shifting into walls)
 but do not move. Shifting moves positions only, so momentum is untouched.
 
