@@ -225,17 +225,15 @@ def make_shifting_loop(w_fn, fw_fn, support, delta_plus=False, surface_tangentia
                     div -= vol * fw * r2
                     if delta_plus and surface[j]:
                         near = True
-            if div < fs_threshold:
-                if surface_tangential and not delta_plus:
-                    speed = math.sqrt(u[i] * u[i] + v[i] * v[i])
-                    sx[i], sy[i] = surface_projected(scale * speed * cx, scale * speed * cy, nx, ny, True)
-                continue
+            at_surface = div < fs_threshold
             if delta_plus:
-                sx[i], sy[i] = surface_projected(scale * cx, scale * cy, nx, ny, near)
+                if not at_surface:
+                    sx[i], sy[i] = surface_projected(scale * cx, scale * cy, nx, ny, near)
                 continue
-            speed = math.sqrt(u[i] * u[i] + v[i] * v[i])
-            sx[i] = scale * speed * cx
-            sy[i] = scale * speed * cy
+            if at_surface and not surface_tangential:
+                continue
+            speed = math.sqrt(u[i] * u[i] + v[i] * v[i])  # Fickian; at the surface along it only
+            sx[i], sy[i] = surface_projected(scale * speed * cx, scale * speed * cy, nx, ny, at_surface)
 
     surface_pass, shift_pass = cached(surface_pass), cached(shift_pass)
 
