@@ -9,6 +9,7 @@ import pytest
 
 from slamsph.io.files import CsvLog
 from slamsph.theory import reference_data as ref
+from slamsph.validation import dam_break_metrics as DM
 from slamsph.validation import metrics as M
 from slamsph.validation import plan as P
 
@@ -151,7 +152,7 @@ def test_front_metrics_zero_against_its_own_reference(tmp_path):
     with CsvLog(tmp_path / "front.csv", ["t", "x_front"]) as log:
         for tt, zz in zip(T / math.sqrt(2 * g / a), Z * a):
             log.write([tt, zz])
-    m = M.front_metrics(_FakeMM, tmp_path)["metrics"]
+    m = DM.front_metrics(_FakeMM, tmp_path)["metrics"]
     assert m["front_mm2.25in.max_rel_error"] < 1e-9
     assert m["front_mm2.25in.n_points"] >= 3
     assert 2.5 < m["front_T_wall"] <= 3.2
@@ -159,7 +160,7 @@ def test_front_metrics_zero_against_its_own_reference(tmp_path):
 
 def test_reference_front_gap_is_positive():
     """Koshizuka & Oka's MPS runs ahead of the experiments (as in tests/cases/test_dam_break.py)."""
-    assert 0.0 < M.reference_front_gap() < 0.5
+    assert 0.0 < DM.reference_front_gap() < 0.5
 
 
 def test_wedge_times_keep_the_spray_root_below_the_knuckle(th30, th45):

@@ -11,7 +11,7 @@ every wedge probe and the peak slamming coefficient. Where a theory exists, the 
 - cylinder (section case): its Cs against Campbell & Weynberg (1980) over s/D 0.05-0.4, as
   ``summary.json`` has it (``cases.section_entry.cylinder_cs_metrics``);
 - dam break with a surge-front record: the largest relative error of the front against
-  Martin & Moyce (1952), until the front reaches the wall (``validation.metrics.front_metrics``).
+  Martin & Moyce (1952), until the front reaches the wall (``validation.dam_break_metrics.front_metrics``).
 """
 
 from __future__ import annotations
@@ -50,7 +50,7 @@ def _theory_errors_wedge(case, run_dir: Path) -> dict:
 
 
 def _theory_errors_dam_break(case, run_dir: Path) -> dict:
-    from ..validation import metrics
+    from ..validation import dam_break_metrics as metrics
 
     if not (run_dir / "front.csv").exists():
         return {}

@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from ..io.files import read_csv
+from . import dam_break_metrics as DM
 from . import metrics as M
 
 #: still water: the start-up settling of the lattice is not counted (s)
@@ -118,7 +119,7 @@ def collect_checks(plan, records, flat, problems, wedge, run_metrics) -> None:
             flat[f"still_water_{wall}.{k}"] = v
     for kind, tag, key in plan.dam_break_default:
         if kind == "marin":
-            r = run_metrics(key, M.marin_metrics)
+            r = run_metrics(key, DM.marin_metrics)
             r = (r or {}).get("metrics", {})
         else:
             r = run_metrics(key, buchner_metrics) or {}

@@ -3,7 +3,7 @@ Kleefsman et al. (2005) and the Martin & Moyce surge front, with their figures."
 
 from __future__ import annotations
 
-from . import metrics as M
+from . import dam_break_metrics as DM
 from .document import _pct
 from .figures import plan_mm_ratio
 from .plan import _dx_tag
@@ -43,7 +43,7 @@ def dam_break_section(d, plan, records, flat, figures) -> None:
     rows = []
     for dx, key in plan.martin_moyce:
         p = f"dam_break_martin_moyce_dx{_dx_tag(dx)}"
-        for ref_key in M.FRONT_REFS:
+        for ref_key in DM.FRONT_REFS:
             q = f"{p}.front_{ref_key}"
             rows.append([f"a/{plan_mm_ratio(dx):.0f}", ref_key, flat.get(f"{q}.n_points"), _pct(flat.get(f"{q}.rms_rel_error")),
                          _pct(flat.get(f"{q}.max_rel_error")), _pct(flat.get(f"{q}.mean_rel_error")),

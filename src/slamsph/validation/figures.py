@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import dam_break_metrics as DM
 from . import metrics as M
 from .plan import WEDGE_FRACTIONS, _dx_tag
 
@@ -207,7 +208,7 @@ def _fig_front(fig_dir, plan, detail):
     if not runs:
         return None
     fig, ax = plt.subplots(figsize=(7, 4.5), constrained_layout=True)
-    for mk, (key, load) in zip("os^v", M.FRONT_REFS.items()):
+    for mk, (key, load) in zip("os^v", DM.FRONT_REFS.items()):
         s = load()
         ax.plot(s.x, s.y, mk, mfc="none", label=s.source[:70])
     for k, (dx, key) in enumerate(runs):

@@ -14,6 +14,7 @@ from pathlib import Path
 from .. import __version__
 from ..io.files import atomic_write_json, atomic_write_text
 from ..version import code_version
+from . import dam_break_metrics as DM
 from . import metrics as M
 from .plan import MODES, WEDGE_AVG_HALF, WEDGE_AVG_SPACING, WEDGE_FRACTIONS, _dx_tag
 from .dam_break_report import dam_break_section
@@ -102,8 +103,8 @@ def collect(plan, records, log=print):
         w = wedge(key, plan.sens_deadrise)
         for k in SENS_METRICS:
             flat[f"{p}.{tag}.{k}"] = w["metrics"].get(k) if w else None
-    for group, items, fn, name in (("marin", plan.marin, M.marin_metrics, "dam_break_marin"),
-                                    ("mm", plan.martin_moyce, M.front_metrics, "dam_break_martin_moyce")):
+    for group, items, fn, name in (("marin", plan.marin, DM.marin_metrics, "dam_break_marin"),
+                                    ("mm", plan.martin_moyce, DM.front_metrics, "dam_break_martin_moyce")):
         for dx, key in items:
             r = _run_metrics(plan, records, key, fn, problems,
                              partial_csv="gauges.csv" if group == "marin" else None)
@@ -116,9 +117,9 @@ def collect(plan, records, log=print):
         if items and items[-1][1] in detail[group]:  # finest resolution: the headline
             for k, v in detail[group][items[-1][1]]["metrics"].items():
                 flat[f"{name}.{k}"] = v
-    flat["dam_break_martin_moyce.reference_mps_vs_experiment_gap"] = M.reference_front_gap()
+    flat["dam_break_martin_moyce.reference_mps_vs_experiment_gap"] = DM.reference_front_gap()
     for label, key, tag in plan.mm_sens:
-        r = _run_metrics(plan, records, key, M.front_metrics, problems)
+        r = _run_metrics(plan, records, key, DM.front_metrics, problems)
         if r is None:
             continue
         r = r["metrics"]
